@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(orfield VERSION 0.1.0 DESCRIPTION "OSM-guided planning with learned orientation fields"
+        LANGUAGES CXX)
+
+# Plugin ABI: a plugin built against another major is refused; minor additions are compatible
+# (the host accepts plugins whose minor is <= its own).
+set(ORFIELD_ABI_MAJOR 1)
+set(ORFIELD_ABI_MINOR 0)
+
+option(ORFIELD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI preset)" OFF)
+option(ORFIELD_BUILD_TESTS "Build the test suite" ON)
+option(ORFIELD_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(OrfieldCompilerOptions)
+include(OrfieldDependencies)
+
+# One output layout for the build tree and the install tree: bin/, lib/, lib/orfield/plugins/.
+# The CLI finds its plugins at <exe>/../lib/orfield/plugins without any environment variable.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+set(ORFIELD_PLUGIN_INSTALL_DIR "lib/orfield/plugins")
+set(ORFIELD_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${ORFIELD_PLUGIN_INSTALL_DIR}")
+set(ORFIELD_IN_TREE ON)
+include(OrfieldPlugin)
+
+if(ORFIELD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(apps)
+if(ORFIELD_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(ORFIELD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(OrfieldInstall)

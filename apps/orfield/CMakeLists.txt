@@ -1,0 +1,16 @@
+# The `orfield` CLI: one file per subcommand, each registering itself (command.hpp). No
+# algorithm lives here: subcommands parse options, call the framework and print.
+add_executable(orfield_cli
+  main.cpp
+  command.cpp
+  cmd_plugins.cpp
+  cmd_config.cpp
+  cmd_run.cpp
+)
+set_target_properties(orfield_cli PROPERTIES
+  OUTPUT_NAME orfield
+  BUILD_RPATH "$ORIGIN/../lib"
+  INSTALL_RPATH "$ORIGIN/../lib")
+target_link_libraries(orfield_cli PRIVATE orfield::framework CLI11::CLI11)
+orfield_set_warnings(orfield_cli)
+install(TARGETS orfield_cli RUNTIME DESTINATION bin)

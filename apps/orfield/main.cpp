@@ -1,0 +1,45 @@
+// orfield: the command-line front end. Subcommands live in cmd_*.cpp and register themselves.
+#include <algorithm>
+#include <iostream>
+
+#include "command.hpp"
+#include "orfield/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"orfield: OSM-guided local planning with learned orientation fields.\n"
+               "Plugins (field sources, planners, drivers) are loaded from shared libraries and "
+               "combined by YAML experiment configs."};
+  app.footer(
+      "Examples:\n"
+      "  orfield --version\n"
+      "  orfield plugins list\n"
+      "  orfield plugins info template\n"
+      "  orfield config validate configs/examples/template.yaml\n"
+      "  orfield run configs/examples/template.yaml --out runs\n"
+      "Docs: docs/config.md, docs/writing-a-plugin.md, docs/architecture.md");
+  app.set_version_flag("--version", std::string("orfield ") + ORFIELD_VERSION_STRING +
+                                        " (plugin ABI " + std::to_string(ORFIELD_ABI_MAJOR) +
+                                        "." + std::to_string(ORFIELD_ABI_MINOR) + ")");
+  app.require_subcommand(1);
+
+  orfield::cli::GlobalOptions options;
+  app.add_option("--log-level", options.log_level,
+                 "trace, debug, info, warn, error, critical or off")
+      ->capture_default_str();
+  app.add_option("--plugin-path", options.plugin_paths,
+                 "Extra plugin directory, searched after the defaults (repeatable)");
+
+  auto& registry = orfield::cli::commandRegistry();
+  std::sort(registry.begin(), registry.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  for (auto& entry : registry) entry.setup(app, options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const orfield::cli::Exit& e) {
+    return e.code;
+  }
+  return 0;
+}

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package orfield needs. Idempotent: when all packages are already
+# present it does nothing (no apt-get update, no root needed). Non-interactive.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake ninja-build ccache pkg-config git
+  # maths, planning, optimisation, perception
+  libeigen3-dev libompl-dev libceres-dev libopencv-dev libpcl-dev
+  # plugin host, logging, config, CLI, output
+  libboost-dev libboost-filesystem-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
+  nlohmann-json3-dev
+  # geodesy and OSM
+  libgeographiclib-dev libosmium2-dev libprotozero-dev libexpat1-dev zlib1g-dev libbz2-dev
+  # ray casting and learning
+  libembree-dev libtorch-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # tools used by the test suite
+  python3 python3-yaml
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${#missing[@]} package(s): ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
+    echo "install-deps: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "install-deps: done"
