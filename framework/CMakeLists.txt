@@ -3,25 +3,14 @@
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/generated/include/orfield/version.hpp"
                @ONLY)
 
-add_library(orfield_framework SHARED
-  src/core/status.cpp
-  src/core/grid.cpp
-  src/core/or_field.cpp
-  src/core/pose.cpp
-  src/core/path.cpp
-  src/core/point_cloud.cpp
-  src/plugin/plugin_kind.cpp
-  src/plugin/build_fingerprint.cpp
-  src/plugin/plugin_host.cpp
-  src/config/yaml_util.cpp
-  src/config/param_schema.cpp
-  src/config/experiment.cpp
-  src/log/logging.cpp
-  src/log/ompl_bridge.cpp
-  src/io/atomic_file.cpp
-  src/pipeline/run_folder.cpp
-  src/pipeline/dry_run.cpp
-)
+# Each area of framework/src/ lists its own sources (and private dependencies) in
+# src/<area>/sources.cmake, so that areas grow without touching each other's build files.
+add_library(orfield_framework SHARED)
+file(GLOB _orfield_area_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*/sources.cmake")
+list(SORT _orfield_area_files)
+foreach(_area_file IN LISTS _orfield_area_files)
+  include("${_area_file}")
+endforeach()
 add_library(orfield::framework ALIAS orfield_framework)
 set_target_properties(orfield_framework PROPERTIES
   OUTPUT_NAME orfield
@@ -35,5 +24,5 @@ target_include_directories(orfield_framework PUBLIC
 target_compile_definitions(orfield_framework PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(orfield_framework
   PUBLIC Eigen3::Eigen Boost::headers spdlog::spdlog yaml-cpp
-  PRIVATE ompl::ompl ${CMAKE_DL_LIBS})
+  PRIVATE ${CMAKE_DL_LIBS})
 orfield_set_warnings(orfield_framework)

@@ -1,12 +1,7 @@
 # The `orfield` CLI: one file per subcommand, each registering itself (command.hpp). No
 # algorithm lives here: subcommands parse options, call the framework and print.
-add_executable(orfield_cli
-  main.cpp
-  command.cpp
-  cmd_plugins.cpp
-  cmd_config.cpp
-  cmd_run.cpp
-)
+file(GLOB _orfield_cli_commands CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp")
+add_executable(orfield_cli main.cpp command.cpp ${_orfield_cli_commands})
 set_target_properties(orfield_cli PROPERTIES
   OUTPUT_NAME orfield
   BUILD_RPATH "$ORIGIN/../lib"

@@ -1,0 +1,6 @@
+# framework/src/config: sources of the orfield::framework library.
+target_sources(orfield_framework PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/yaml_util.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/param_schema.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/experiment.cpp
+)
