@@ -15,7 +15,7 @@ std::shared_ptr<orfield::plugin::Planner> loadTemplate(orfield::plugin::PluginHo
   EXPECT_TRUE(info.hasValue()) << info.status().message();
   if (!info) return nullptr;
   YAML::Node merged = info.value()->schema->defaults();
-  for (const auto& kv : params) merged[kv.first] = kv.second;
+  for (const auto& kv : params) merged[kv.first.as<std::string>()] = kv.second;
   ctx.params = merged;
   auto planner = host.createPlanner("template", ctx);
   EXPECT_TRUE(planner.hasValue()) << planner.status().message();

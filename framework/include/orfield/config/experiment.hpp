@@ -28,7 +28,7 @@ struct PluginSpec {
   std::string location;    // "file:line:col" of the id in the experiment
 };
 
-struct Experiment {
+struct ORFIELD_API Experiment {
   std::filesystem::path file;
   std::string name;
   std::string description;

@@ -35,7 +35,7 @@ struct ParamSpec {
 };
 
 // One problem found while validating; where = "file:line:col" or the schema's name.
-struct ValidationIssue {
+struct ORFIELD_API ValidationIssue {
   std::string where;
   std::string key_path;
   std::string message;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -25,6 +27,10 @@ struct Observation {
   std::optional<OrField> initial_field;         // tangent of the nearest curve point
   std::optional<Grid<float>> distance_map;      // distance to the curve, normalised to [0, 1]
   std::shared_ptr<const Frame> frame;           // the source frame (ground truth: oracles only)
+  // Oracle free space from the full (past + future) observation, when the frame has one.
+  std::optional<Grid<std::uint8_t>> full_free_space;
+  std::optional<Grid<std::uint16_t>> labels;  // semantic class per cell, when the scan has labels
+  std::size_t route_matched = 0;              // index in route_window of the matched route point
 };
 
 }  // namespace orfield::core
