@@ -28,6 +28,11 @@ orfield_find_ompl()
 # PCL's include directories and libraries with every exported compile option removed.
 macro(orfield_find_pcl)
   if(NOT TARGET orfield::pcl)
+    # PCL's optional VTK/OpenNI lookups drag in MPI and Qt and fail on a plain Debian install;
+    # orfield needs none of PCL's visualisation or device I/O.
+    set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+    set(CMAKE_DISABLE_FIND_PACKAGE_OpenNI ON)
+    set(CMAKE_DISABLE_FIND_PACKAGE_OpenNI2 ON)
     find_package(PCL 1.12 REQUIRED COMPONENTS common filters segmentation sample_consensus search
                  kdtree)
     foreach(_lib IN LISTS PCL_LIBRARIES)

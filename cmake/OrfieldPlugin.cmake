@@ -1,5 +1,8 @@
-# orfield_add_plugin(<type> SOURCES <src>... SCHEMA <schema.yaml> [LINK <target>...])
+# orfield_add_plugin(<type> SOURCES <src>... SCHEMA <schema.yaml> [LINK <target>...]
+#                    [OUTPUT_DIRECTORY <dir>] [NOT_BUNDLED])
 #
+# NOT_BUNDLED keeps the plugin out of the conformance battery and `make install` lists (used by
+# test plugins built wrong on purpose).
 # Builds the orfield plugin <type> as a MODULE library named orfield_plugin_<type>.so. The
 # parameter schema (YAML, with the defaults inside) is embedded into the library, so the manifest
 # that the host reads before creating anything carries it. Used in-tree and, after
@@ -8,7 +11,7 @@
 set(_ORFIELD_PLUGIN_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
 
 function(orfield_add_plugin type)
-  cmake_parse_arguments(ARG "" "SCHEMA" "SOURCES;LINK" ${ARGN})
+  cmake_parse_arguments(ARG "NOT_BUNDLED" "SCHEMA;OUTPUT_DIRECTORY" "SOURCES;LINK" ${ARGN})
   if(NOT type MATCHES "^[a-z][a-z0-9_]*$")
     message(FATAL_ERROR "orfield_add_plugin: type '${type}' must be snake_case ([a-z][a-z0-9_]*)")
   endif()
@@ -39,7 +42,9 @@ function(orfield_add_plugin type)
     VISIBILITY_INLINES_HIDDEN ON
     BUILD_RPATH "$ORIGIN/../..;$<TARGET_FILE_DIR:orfield::framework>"
     INSTALL_RPATH "$ORIGIN/../..")
-  if(DEFINED ORFIELD_PLUGIN_OUTPUT_DIR)
+  if(ARG_OUTPUT_DIRECTORY)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${ARG_OUTPUT_DIRECTORY}")
+  elseif(DEFINED ORFIELD_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${ORFIELD_PLUGIN_OUTPUT_DIR}")
   endif()
   if(COMMAND orfield_set_warnings)
@@ -47,7 +52,7 @@ function(orfield_add_plugin type)
   else()
     target_compile_options(${target} PRIVATE -Wall -Wextra)
   endif()
-  if(ORFIELD_IN_TREE)
+  if(ORFIELD_IN_TREE AND NOT ARG_NOT_BUNDLED)
     set_property(GLOBAL APPEND PROPERTY ORFIELD_PLUGIN_TYPES ${type})
   endif()
 endfunction()
