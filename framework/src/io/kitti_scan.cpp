@@ -14,7 +14,8 @@ std::size_t dropNonFinite(core::PointCloud* cloud) {
   const bool labels = cloud->labels.size() == pts.size();
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const auto& p = pts[i];
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.intensity)) {
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+        std::isfinite(p.intensity)) {
       if (out != i) {
         pts[out] = p;
         if (labels) cloud->labels[out] = cloud->labels[i];
@@ -33,7 +34,8 @@ bool allFinite(const std::vector<core::PointXYZI>& pts) {
   const auto* words = reinterpret_cast<const std::uint32_t*>(pts.data());
   std::uint32_t bad = 0;
   const std::size_t n = pts.size() * 4;
-  for (std::size_t i = 0; i < n; ++i) bad |= static_cast<std::uint32_t>((words[i] & 0x7F800000u) == 0x7F800000u);
+  for (std::size_t i = 0; i < n; ++i)
+    bad |= static_cast<std::uint32_t>((words[i] & 0x7F800000u) == 0x7F800000u);
   return bad == 0;
 }
 

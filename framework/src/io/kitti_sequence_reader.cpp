@@ -53,15 +53,15 @@ core::Expected<KittiSequence> KittiSequence::open(const std::filesystem::path& d
     auto times = readTimes(dir / "times.txt");
     if (!times) return times.status();
     if (times->size() != seq.poses_.size()) {
-      return core::parseError((dir / "times.txt").string() + " has " +
-                              std::to_string(times->size()) + " times but " +
-                              (dir / "poses.txt").string() + " has " +
-                              std::to_string(seq.poses_.size()) + " poses");
+      return core::parseError(
+          (dir / "times.txt").string() + " has " + std::to_string(times->size()) + " times but " +
+          (dir / "poses.txt").string() + " has " + std::to_string(seq.poses_.size()) + " poses");
     }
     seq.times_ = std::move(*times);
   } else {
     seq.times_.resize(seq.poses_.size());
-    for (std::size_t i = 0; i < seq.times_.size(); ++i) seq.times_[i] = 0.1 * static_cast<double>(i);
+    for (std::size_t i = 0; i < seq.times_.size(); ++i)
+      seq.times_[i] = 0.1 * static_cast<double>(i);
   }
 
   auto scans = countNumbered(dir / "velodyne", ".bin");
@@ -77,9 +77,8 @@ core::Expected<KittiSequence> KittiSequence::open(const std::filesystem::path& d
   if (!labels) return labels.status();
   seq.label_count_ = *labels;
   if (seq.label_count_ > 0 && seq.label_count_ != seq.scan_count_) {
-    return core::parseError((dir / "labels").string() + " has " +
-                            std::to_string(seq.label_count_) + " label files but " +
-                            (dir / "velodyne").string() + " has " +
+    return core::parseError((dir / "labels").string() + " has " + std::to_string(seq.label_count_) +
+                            " label files but " + (dir / "velodyne").string() + " has " +
                             std::to_string(seq.scan_count_) + " scans");
   }
   if (std::filesystem::exists(dir / "guidance_osm.txt", ec)) {
@@ -100,10 +99,10 @@ std::filesystem::path KittiSequence::labelPath(std::size_t index) const {
 
 core::Expected<core::PointCloud> KittiSequence::readScan(std::size_t index) const {
   if (index >= scan_count_) {
-    return core::Status(core::StatusCode::kOutOfRange,
-                        "frame " + std::to_string(index) + " has no scan in " +
-                            (dir_ / "velodyne").string() + " (" + std::to_string(scan_count_) +
-                            " scans)");
+    return core::Status(core::StatusCode::kOutOfRange, "frame " + std::to_string(index) +
+                                                           " has no scan in " +
+                                                           (dir_ / "velodyne").string() + " (" +
+                                                           std::to_string(scan_count_) + " scans)");
   }
   if (label_count_ > 0) return readScanWithLabels(scanPath(index), labelPath(index));
   return readVelodyneBin(scanPath(index));

@@ -27,7 +27,8 @@ ORFIELD_API KittiCalib kittiOdometryCalib();
 
 ORFIELD_API core::Expected<KittiCalib> readCalib(const std::filesystem::path& file);
 // Camera-0 poses as 4x4 matrices (rows of 12 numbers, bottom row 0 0 0 1 implied).
-ORFIELD_API core::Expected<std::vector<Eigen::Matrix4d>> readPoses(const std::filesystem::path& file);
+ORFIELD_API core::Expected<std::vector<Eigen::Matrix4d>> readPoses(
+    const std::filesystem::path& file);
 ORFIELD_API core::Expected<std::vector<double>> readTimes(const std::filesystem::path& file);
 ORFIELD_API core::Expected<core::Path> readGuidance(const std::filesystem::path& file);
 

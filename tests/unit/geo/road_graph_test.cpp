@@ -1,0 +1,124 @@
+// OSM road graph: classes, lanes, oneway, unknown tags kept, bad files, XML round trip and the
+// real berlin (.osm.gz) and monaco (.osm.pbf) extracts.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "orfield/geo/road_graph.hpp"
+
+namespace {
+
+using orfield::geo::HighwayClass;
+
+std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
+  std::random_device rd;
+  auto dir = std::filesystem::temp_directory_path() / ("orfield_geo_" + std::to_string(rd()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+const char* kSmallOsm = R"(<?xml version="1.0"?>
+<osm version="0.6">
+  <node id="1" lat="48.9800" lon="8.3900"/>
+  <node id="2" lat="48.9810" lon="8.3900"/>
+  <node id="3" lat="48.9810" lon="8.3910"/>
+  <node id="4" lat="48.9800" lon="8.3910"/>
+  <way id="10"><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/><tag k="lanes" v="2"/></way>
+  <way id="11"><nd ref="2"/><nd ref="3"/><tag k="highway" v="primary_link"/><tag k="oneway" v="-1"/></way>
+  <way id="12"><nd ref="3"/><nd ref="4"/><tag k="highway" v="hovercraft_lane"/></way>
+  <way id="13"><nd ref="4"/><nd ref="1"/><tag k="highway" v="footway"/></way>
+  <way id="14"><nd ref="1"/><nd ref="3"/><tag k="building" v="yes"/></way>
+</osm>
+)";
+
+TEST(RoadGraph, ReadsClassesLanesOnewayAndKeepsUnknownHighways) {
+  const auto file = writeTemp("small.osm", kSmallOsm);
+  orfield::geo::OsmReadOptions opt;
+  opt.anchor_lat_deg = 48.98;
+  opt.anchor_lon_deg = 8.39;
+  auto g = orfield::geo::readOsmRoads(file, opt);
+  ASSERT_TRUE(g) << g.status().message();
+  ASSERT_EQ(g->ways.size(), 3u);  // footway and building skipped
+  EXPECT_EQ(g->ways[0].highway_class, HighwayClass::kResidential);
+  EXPECT_EQ(g->ways[0].lanes, 2);
+  EXPECT_FALSE(g->ways[0].oneway);
+  EXPECT_EQ(g->ways[1].highway_class, HighwayClass::kPrimary);
+  EXPECT_TRUE(g->ways[1].oneway);
+  // oneway=-1: stored in driving direction, node 3 first.
+  EXPECT_EQ(g->nodes[g->ways[1].nodes.front()].osm_id, 3);
+  EXPECT_EQ(g->ways[2].highway_class, HighwayClass::kUnknown);
+  EXPECT_EQ(g->ways[2].highway, "hovercraft_lane");
+  EXPECT_EQ(g->unknown_highway_ways, 1u);
+  EXPECT_NEAR(g->polyline(g->ways[0]).lengthM(), 111.2, 0.3);
+}
+
+TEST(RoadGraph, XmlWrittenByTheGraphReadsBackTheSame) {
+  const auto file = writeTemp("small.osm", kSmallOsm);
+  auto g = orfield::geo::readOsmRoads(file);
+  ASSERT_TRUE(g);
+  auto xml = orfield::geo::writeOsmXml(*g);
+  ASSERT_TRUE(xml);
+  const auto again_file = writeTemp("again.osm", *xml);
+  orfield::geo::OsmReadOptions opt;
+  opt.anchor_lat_deg = g->anchor_lat_deg;
+  opt.anchor_lon_deg = g->anchor_lon_deg;
+  auto again = orfield::geo::readOsmRoads(again_file, opt);
+  ASSERT_TRUE(again) << again.status().message();
+  ASSERT_EQ(again->ways.size(), g->ways.size());
+  EXPECT_NEAR(again->totalLengthM(), g->totalLengthM(), 1e-3);
+  EXPECT_EQ(again->ways[0].lanes, 2);
+}
+
+TEST(RoadGraph, RejectsMalformedEmptyAndRoadlessFiles) {
+  const auto bad = writeTemp("bad.osm", "<osm version=\"0.6\"><node id=\"1\" lat=\"4");
+  auto g1 = orfield::geo::readOsmRoads(bad);
+  ASSERT_FALSE(g1);
+  EXPECT_EQ(g1.status().code(), orfield::core::StatusCode::kParseError);
+  EXPECT_NE(g1.status().message().find("bad.osm"), std::string::npos);
+
+  const auto empty = writeTemp("empty.osm", "");
+  auto g2 = orfield::geo::readOsmRoads(empty);
+  ASSERT_FALSE(g2);
+  EXPECT_NE(g2.status().message().find("empty"), std::string::npos);
+
+  const auto roadless =
+      writeTemp("roadless.osm", "<osm version=\"0.6\"><node id=\"1\" lat=\"48\" lon=\"8\"/></osm>");
+  auto g3 = orfield::geo::readOsmRoads(roadless);
+  ASSERT_FALSE(g3);
+  EXPECT_NE(g3.status().message().find("no road ways"), std::string::npos);
+
+  EXPECT_EQ(orfield::geo::readOsmRoads("/nonexistent.osm").status().code(),
+            orfield::core::StatusCode::kNotFound);
+}
+
+TEST(RoadGraph, RejectsANodeOutsideTheLatLonRange) {
+  const auto file = writeTemp("range.osm", R"(<osm version="0.6">
+  <node id="1" lat="48.98" lon="8.39"/><node id="2" lat="95.0" lon="8.39"/>
+  <way id="5"><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/></way></osm>)");
+  auto g = orfield::geo::readOsmRoads(file);
+  ASSERT_FALSE(g);
+  EXPECT_NE(g.status().message().find("node 2"), std::string::npos) << g.status().message();
+}
+
+const std::filesystem::path kData = ORFIELD_SHARED_DATA_DIR;
+
+TEST(RoadGraphRealData, ReadsBerlinOsmGzAndMonacoPbf) {
+  const auto berlin = kData / "osm/berlin-siegessaeule.osm.gz";
+  const auto monaco = kData / "osm/monaco.osm.pbf";
+  if (!std::filesystem::exists(berlin) || !std::filesystem::exists(monaco)) {
+    GTEST_SKIP() << "real OSM extracts absent under " << kData.string();
+  }
+  auto b = orfield::geo::readOsmRoads(berlin);
+  ASSERT_TRUE(b) << b.status().message();
+  EXPECT_GT(b->ways.size(), 20u);
+  EXPECT_NEAR(b->anchor_lat_deg, 52.51, 0.05);
+  auto m = orfield::geo::readOsmRoads(monaco);
+  ASSERT_TRUE(m) << m.status().message();
+  EXPECT_GT(m->ways.size(), 500u);
+  EXPECT_NEAR(m->anchor_lat_deg, 43.73, 0.05);
+  EXPECT_GT(m->totalLengthM(), 50000.0);
+}
+
+}  // namespace

@@ -1,0 +1,106 @@
+// Route registration: a synthetic track with a known transform and clock offset, bad inputs, and
+// KITTI 08 (kitti_08.csv + kitti_08_hmi.csv against poses.txt) with median residual < 1.5 m.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "orfield/geo/enu.hpp"
+#include "orfield/geo/route_registration.hpp"
+#include "orfield/io/kitti_sequence_reader.hpp"
+
+namespace {
+
+using orfield::core::Pose2;
+using orfield::core::Pose3;
+
+TEST(RouteRegistration, RecoversAKnownTransformAndClockOffset) {
+  // Poses: an L-shaped drive at 10 m/s, 10 Hz, 60 s.
+  std::vector<Pose3> poses;
+  std::vector<double> times;
+  for (int i = 0; i < 600; ++i) {
+    const double t = 0.1 * i;
+    Eigen::Vector2d p = t < 30 ? Eigen::Vector2d(10 * t, 0) : Eigen::Vector2d(300, 10 * (t - 30));
+    p.y() += 5.0 * std::sin(0.2 * t);
+    Pose3 pose = Pose3::Identity();
+    pose.translation() << p.x(), p.y(), 0.0;
+    poses.push_back(pose);
+    times.push_back(t);
+  }
+  // The true ENU -> poses transform, and the track starting 7.3 s before the sequence.
+  const Pose2 truth{40.0, -25.0, 0.6};
+  const Pose2 inv = truth.inverse();
+  auto enu = orfield::geo::LocalEnu::create(48.98, 8.39);
+  ASSERT_TRUE(enu);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::vector<orfield::io::GpsSample> track;
+  const double t0 = 1.3e9;
+  for (double tg = 0.0; tg < 75.0; tg += 0.31) {
+    const double ts = tg - 7.3;  // sequence time
+    Eigen::Vector2d p;
+    const double tc = std::clamp(ts, 0.0, 59.9);
+    p = tc < 30 ? Eigen::Vector2d(10 * tc, 0) : Eigen::Vector2d(300, 10 * (tc - 30));
+    p.y() += 5.0 * std::sin(0.2 * tc);
+    const Eigen::Vector2d e = inv.transform(p) + Eigen::Vector2d(noise(rng), noise(rng));
+    const Eigen::Vector3d lla = enu->reverse(e.x(), e.y());
+    track.push_back({t0 + tg, lla.x(), lla.y(), 0.0});
+  }
+  std::vector<orfield::io::GpsSample> route = {track.front(), track[track.size() / 2],
+                                               track.back()};
+  auto r = orfield::geo::registerRoute(track, route, poses, times);
+  ASSERT_TRUE(r) << r.status().message();
+  EXPECT_NEAR(r->time_offset_s, 7.3, 0.1);
+  EXPECT_LT(r->median_residual_m, 0.5);
+  // The transform is relative to the ENU anchored at the track's first sample.
+  auto enu0 = orfield::geo::LocalEnu::create(track.front().lat_deg, track.front().lon_deg);
+  const Eigen::Vector2d q = enu0->toXY(track[100].lat_deg, track[100].lon_deg);
+  const Eigen::Vector2d expect = truth.transform(enu->toXY(track[100].lat_deg, track[100].lon_deg));
+  EXPECT_LT((r->enu_to_poses.transform(q) - expect).norm(), 0.5);
+  // Output resampled at 0.5 m.
+  ASSERT_GT(r->route.size(), 10u);
+  EXPECT_NEAR((r->route.points[2] - r->route.points[1]).norm(), 0.5, 1e-6);
+}
+
+TEST(RouteRegistration, RejectsARouteFileGivenAsTheTrack) {
+  std::vector<orfield::io::GpsSample> zeros(20, {0.0, 48.98, 8.39, 0.0});
+  std::vector<Pose3> poses(20, Pose3::Identity());
+  std::vector<double> times(20, 0.0);
+  for (int i = 0; i < 20; ++i) times[i] = 0.1 * i;
+  auto r = orfield::geo::registerRoute(zeros, zeros, poses, times);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.status().message().find("does not increase"), std::string::npos);
+}
+
+TEST(RouteRegistrationRealData, Kitti08TrackRegistersWithMedianResidualUnder1_5m) {
+  const std::filesystem::path data = ORFIELD_SHARED_DATA_DIR;
+  const auto seq_dir = data / "kitti/sequences/08";
+  if (!std::filesystem::exists(seq_dir / "poses.txt") ||
+      !std::filesystem::exists(data / "kitti/gps/kitti_08.csv")) {
+    GTEST_SKIP() << "KITTI 08 poses or GPS absent under " << data.string();
+  }
+  auto seq = orfield::io::KittiSequence::open(seq_dir);
+  ASSERT_TRUE(seq) << seq.status().message();
+  auto track = orfield::io::readGpsCsv(data / "kitti/gps/kitti_08.csv");
+  auto route = orfield::io::readGpsCsv(data / "kitti/gps/kitti_08_hmi.csv");
+  ASSERT_TRUE(track && route);
+  auto r = orfield::geo::registerRoute(*track, *route, seq->poses(), seq->times());
+  ASSERT_TRUE(r) << r.status().message();
+  EXPECT_LT(r->median_residual_m, 1.5) << "offset " << r->time_offset_s << " s, p90 "
+                                       << r->p90_residual_m << " yaw " << r->enu_to_poses.yaw;
+  EXPECT_GT(r->matched, seq->size() * 9 / 10);
+  // The paper's guidance_osm.txt of 08 follows the same streets: ours lies near it.
+  ASSERT_TRUE(seq->route().has_value());
+  std::vector<double> d;
+  for (std::size_t i = 0; i < r->route.size(); i += 20) {
+    double best = 1e9;
+    for (const auto& q : seq->route()->points)
+      best = std::min(best, (q - r->route.points[i]).norm());
+    d.push_back(best);
+  }
+  std::sort(d.begin(), d.end());
+  // The paper says its routes sit 3-8 m off the lanes (real OSM offset); a wrong rotation or
+  // clock would put them hundreds of metres away.
+  EXPECT_LT(d[d.size() / 2], 10.0) << "median distance to the paper's guidance " << d[d.size() / 2];
+}
+
+}  // namespace

@@ -1,0 +1,144 @@
+// poses.txt / calib.txt / times.txt / guidance_osm.txt and the sequence reader.
+#include <gtest/gtest.h>
+
+#include "orfield/io/kitti_scan.hpp"
+#include "orfield/io/kitti_sequence.hpp"
+#include "orfield/io/kitti_sequence_reader.hpp"
+#include "test_dir.hpp"
+
+namespace {
+
+using orfield::core::Pose3;
+
+std::vector<Pose3> someLidarPoses(int n) {
+  std::vector<Pose3> out;
+  for (int i = 0; i < n; ++i) {
+    Pose3 p = Pose3::Identity();
+    p.translation() = Eigen::Vector3d(10.0 + i, 5.0 + 0.5 * i, 1.73);
+    p.linear() = Eigen::AngleAxisd(0.3 + 0.05 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    out.push_back(p);
+  }
+  return out;
+}
+
+void writeSequence(const std::filesystem::path& dir, int poses, int scans, int labels) {
+  const auto calib = orfield::io::kittiOdometryCalib();
+  const auto lidar = someLidarPoses(poses);
+  orfield_test::writeText(dir / "calib.txt", orfield::io::formatCalib(calib));
+  orfield_test::writeText(dir / "poses.txt", orfield::io::formatPoses(
+                                                 orfield::io::lidarToCameraPoses(lidar, calib.tr)));
+  orfield::core::PointCloud c;
+  c.points = {{1.f, 0.f, 0.f, 0.2f}, {2.f, 0.f, 0.f, 0.3f}};
+  c.labels = {40u, 40u};
+  for (int i = 0; i < scans; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d", i);
+    orfield_test::writeText(dir / "velodyne" / (std::string(name) + ".bin"),
+                            orfield::io::encodeVelodyneBin(c));
+    if (i < labels) {
+      orfield_test::writeText(dir / "labels" / (std::string(name) + ".label"),
+                              orfield::io::encodeLabels(c));
+    }
+  }
+}
+
+TEST(KittiPoses, LidarPosesRoundTripThroughCameraPosesAndCalib) {
+  auto dir = orfield_test::freshDir("seq");
+  writeSequence(dir, 5, 0, 0);
+  auto calib = orfield::io::readCalib(dir / "calib.txt");
+  ASSERT_TRUE(calib) << calib.status().message();
+  auto cam = orfield::io::readPoses(dir / "poses.txt");
+  ASSERT_TRUE(cam) << cam.status().message();
+  ASSERT_EQ(cam->size(), 5u);
+  EXPECT_TRUE(cam->front().isIdentity(1e-9));
+  const auto lidar = orfield::io::cameraToLidarPoses(*cam, calib->tr);
+  const auto truth = someLidarPoses(5);
+  for (int i = 0; i < 5; ++i) {
+    const Pose3 rel = truth[0].inverse() * truth[i];
+    EXPECT_LT((lidar[i].translation() - rel.translation()).norm(), 1e-6) << i;
+    EXPECT_LT((lidar[i].linear() - rel.linear()).norm(), 1e-6) << i;
+  }
+  // KITTI's Tr: LiDAR x forward is camera z forward.
+  EXPECT_NEAR(calib->tr(2, 0), 1.0, 1e-3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KittiPoses, RejectsAPoseLineWithElevenNumbersNamingFileAndLine) {
+  auto dir = orfield_test::freshDir("seq");
+  orfield_test::writeText(dir / "poses.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1\n");
+  auto cam = orfield::io::readPoses(dir / "poses.txt");
+  ASSERT_FALSE(cam);
+  EXPECT_NE(cam.status().message().find("poses.txt:2"), std::string::npos)
+      << cam.status().message();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KittiTimes, RejectsANonNumberAndTimeGoingBackwards) {
+  auto dir = orfield_test::freshDir("seq");
+  orfield_test::writeText(dir / "t1.txt", "0.0\n0.1\nabc\n");
+  auto t1 = orfield::io::readTimes(dir / "t1.txt");
+  ASSERT_FALSE(t1);
+  EXPECT_NE(t1.status().message().find("t1.txt:3: 'abc'"), std::string::npos)
+      << t1.status().message();
+  orfield_test::writeText(dir / "t2.txt", "0.0\n0.2\n0.1\n");
+  EXPECT_FALSE(orfield::io::readTimes(dir / "t2.txt"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KittiGuidance, RoundTripsARoute) {
+  auto dir = orfield_test::freshDir("seq");
+  orfield::core::Path route;
+  route.points = {{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.25}};
+  orfield_test::writeText(dir / "guidance_osm.txt", orfield::io::formatGuidance(route));
+  auto read = orfield::io::readGuidance(dir / "guidance_osm.txt");
+  ASSERT_TRUE(read) << read.status().message();
+  ASSERT_EQ(read->size(), 3u);
+  EXPECT_DOUBLE_EQ(read->points[2].y(), 0.25);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KittiSequenceReader, OpensARouteOnlySequenceWithoutScans) {
+  auto dir = orfield_test::freshDir("seq");
+  writeSequence(dir, 4, 0, 0);
+  auto seq = orfield::io::KittiSequence::open(dir);
+  ASSERT_TRUE(seq) << seq.status().message();
+  EXPECT_EQ(seq->size(), 4u);
+  EXPECT_FALSE(seq->hasScans());
+  EXPECT_NEAR(seq->times()[3], 0.3, 1e-12);
+  EXPECT_FALSE(seq->readScan(0));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KittiSequenceReader, RejectsFewerPosesThanScans) {
+  auto dir = orfield_test::freshDir("seq");
+  writeSequence(dir, 2, 3, 0);
+  auto seq = orfield::io::KittiSequence::open(dir);
+  ASSERT_FALSE(seq);
+  EXPECT_NE(seq.status().message().find("2 poses, fewer than the 3 scans"), std::string::npos)
+      << seq.status().message();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KittiSequenceReader, RejectsLabelsMissingForSomeScans) {
+  auto dir = orfield_test::freshDir("seq");
+  writeSequence(dir, 3, 3, 2);
+  auto seq = orfield::io::KittiSequence::open(dir);
+  ASSERT_FALSE(seq);
+  EXPECT_NE(seq.status().message().find("2 label files but"), std::string::npos)
+      << seq.status().message();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KittiSequenceReader, ReadsScansWithLabels) {
+  auto dir = orfield_test::freshDir("seq");
+  writeSequence(dir, 3, 3, 3);
+  auto seq = orfield::io::KittiSequence::open(dir);
+  ASSERT_TRUE(seq) << seq.status().message();
+  auto scan = seq->readScan(2);
+  ASSERT_TRUE(scan) << scan.status().message();
+  EXPECT_EQ(scan->size(), 2u);
+  EXPECT_TRUE(scan->hasLabels());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
