@@ -28,6 +28,7 @@ class ORFIELD_API KittiSequence {
   std::size_t size() const { return poses_.size(); }
   bool hasScans() const { return scan_count_ > 0; }
   bool hasLabels() const { return label_count_ > 0; }
+  std::size_t scanCount() const { return scan_count_; }  // scans are frames 0..scanCount()-1
   const std::vector<core::Pose3>& poses() const { return poses_; }
   const std::vector<double>& times() const { return times_; }  // 0.1 s steps when absent
   const std::optional<core::Path>& route() const { return route_; }

@@ -1,0 +1,150 @@
+// The replay driver through the plugin host: a written sequence streams its frames and future,
+// a route-only sequence streams empty clouds, and a missing folder fails configure().
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "orfield/io/kitti_scan.hpp"
+#include "orfield/io/kitti_sequence.hpp"
+#include "orfield/log/logging.hpp"
+#include "orfield/plugin/plugin_host.hpp"
+
+namespace {
+
+using orfield::core::Pose3;
+
+struct Loaded {
+  std::unique_ptr<orfield::plugin::PluginHost> host;
+  orfield::core::Expected<std::shared_ptr<orfield::plugin::Driver>> driver{
+      orfield::core::internalError("not loaded")};
+};
+
+Loaded load(const YAML::Node& params) {
+  Loaded l;
+  l.host = std::make_unique<orfield::plugin::PluginHost>(
+      orfield::log::makeLogger("test", spdlog::level::warn));
+  l.host->setSearchPaths({REPLAY_PLUGIN_DIR});
+  EXPECT_TRUE(l.host->scan().isOk());
+  auto info = l.host->find("replay");
+  EXPECT_TRUE(info.hasValue());
+  if (!info) return l;
+  YAML::Node merged = info.value()->schema->defaults();
+  for (const auto& kv : params) merged[kv.first.as<std::string>()] = kv.second;
+  orfield::plugin::PluginContext ctx;
+  ctx.params = merged;
+  l.driver = l.host->createDriver("replay", ctx);
+  return l;
+}
+
+std::filesystem::path writeSequence(int frames, bool scans) {
+  std::random_device rd;
+  const auto root =
+      std::filesystem::temp_directory_path() / ("orfield_replay_" + std::to_string(rd()));
+  const auto dir = root / "sequences" / "05";
+  std::filesystem::create_directories(dir / "velodyne");
+  const auto calib = orfield::io::kittiOdometryCalib();
+  std::vector<Pose3> lidar;
+  for (int i = 0; i < frames; ++i) {
+    Pose3 p = Pose3::Identity();
+    p.translation() << 1.0 * i, 0.0, 0.0;  // 1 m per frame along x
+    lidar.push_back(p);
+  }
+  std::ofstream(dir / "calib.txt") << orfield::io::formatCalib(calib);
+  std::ofstream(dir / "poses.txt")
+      << orfield::io::formatPoses(orfield::io::lidarToCameraPoses(lidar, calib.tr));
+  orfield::core::Path route;
+  route.points = {{-5.0, 0.0}, {100.0, 0.0}};
+  std::ofstream(dir / "guidance_osm.txt") << orfield::io::formatGuidance(route);
+  if (scans) {
+    orfield::core::PointCloud c;
+    c.points = {{5.f, 0.f, -1.7f, 0.2f}};
+    for (int i = 0; i < frames; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "%06d.bin", i);
+      std::ofstream(dir / "velodyne" / name, std::ios::binary) << orfield::io::encodeVelodyneBin(c);
+    }
+  }
+  return root;
+}
+
+TEST(ReplayDriver, StreamsFramesWithPosesScansAndTheDrivenFuture) {
+  const auto root = writeSequence(12, true);
+  YAML::Node p;
+  p["root"] = root.string();
+  p["sequence"] = "05";
+  p["future_length_m"] = 5.0;
+  p["full_observation_frames"] = 2;
+  p["full_observation_step"] = 1;
+  auto l = load(p);
+  ASSERT_TRUE(l.driver) << l.driver.status().message();
+  auto& d = *l.driver.value();
+  EXPECT_EQ(d.frameCount(), 12);
+  orfield::core::Frame f;
+  ASSERT_TRUE(d.next(&f).isOk());
+  ASSERT_TRUE(d.next(&f).isOk());
+  EXPECT_EQ(f.index, 1);
+  EXPECT_NEAR(f.pose.translation().x(), 1.0, 1e-6);
+  EXPECT_NEAR(f.stamp_s, 0.1, 1e-9);
+  EXPECT_EQ(f.cloud.size(), 1u);
+  ASSERT_TRUE(f.route);
+  ASSERT_TRUE(f.ground_truth.has_value());
+  // 5 m of future at 1 m per frame, in the ego frame: straight ahead.
+  EXPECT_EQ(f.ground_truth->future_ego.size(), 6u);
+  EXPECT_NEAR(f.ground_truth->future_ego.points.back().x(), 5.0, 1e-6);
+  // Frames 0..3 aggregated into frame 1: the point 5 m ahead of frame k lies at 5 + k - 1.
+  ASSERT_EQ(f.ground_truth->full_observation.size(), 4u);
+  EXPECT_NEAR(f.ground_truth->full_observation.points[0].x, 4.0, 1e-4);
+  int n = 2;
+  while (d.next(&f).isOk()) ++n;
+  EXPECT_EQ(n, 12);
+  EXPECT_EQ(d.next(&f).code(), orfield::core::StatusCode::kEndOfData);
+  std::filesystem::remove_all(root);
+}
+
+TEST(ReplayDriver, StreamsARouteOnlySequenceWithEmptyClouds) {
+  const auto root = writeSequence(4, false);
+  YAML::Node p;
+  p["root"] = root.string();
+  p["sequence"] = "05";
+  auto l = load(p);
+  ASSERT_TRUE(l.driver) << l.driver.status().message();
+  orfield::core::Frame f;
+  ASSERT_TRUE(l.driver.value()->next(&f).isOk());
+  EXPECT_TRUE(f.cloud.empty());
+  ASSERT_TRUE(f.route);
+  EXPECT_EQ(f.route->size(), 2u);
+  std::filesystem::remove_all(root);
+}
+
+TEST(ReplayDriver, FailsConfigureOnAMissingSequenceNamingTheFolder) {
+  YAML::Node p;
+  p["root"] = "/nonexistent_root";
+  p["sequence"] = "42";
+  auto l = load(p);
+  ASSERT_FALSE(l.driver);
+  EXPECT_NE(l.driver.status().message().find("/nonexistent_root/sequences/42"), std::string::npos)
+      << l.driver.status().message();
+}
+
+TEST(ReplayDriver, StreamsRealKitti08FromPosesAndRouteAlone) {
+  const std::filesystem::path data = ORFIELD_SHARED_DATA_DIR;
+  if (!std::filesystem::exists(data / "kitti/sequences/08/poses.txt")) {
+    GTEST_SKIP() << "KITTI 08 absent under " << data.string();
+  }
+  YAML::Node p;
+  p["root"] = (data / "kitti").string();
+  p["sequence"] = "08";
+  p["max_frames"] = 3;
+  auto l = load(p);
+  ASSERT_TRUE(l.driver) << l.driver.status().message();
+  orfield::core::Frame f;
+  ASSERT_TRUE(l.driver.value()->next(&f).isOk());
+  EXPECT_TRUE(f.cloud.empty());
+  ASSERT_TRUE(f.route);
+  EXPECT_GT(f.route->size(), 6000u);
+  ASSERT_TRUE(f.ground_truth.has_value());
+  EXPECT_NEAR(f.ground_truth->future_ego.lengthM(), 60.0, 2.0);
+}
+
+}  // namespace
