@@ -1,0 +1,1 @@
+orfield_add_test(sim_test SOURCES town_test.cpp lidar_test.cpp ego_test.cpp)
