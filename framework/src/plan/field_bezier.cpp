@@ -57,7 +57,8 @@ core::Status planFieldBezier(const plugin::PlanRequest& request, const FieldBezi
     const Eigen::Vector2d p3 = field.geometry().centreOf(cell);
     const Eigen::Vector2f f = field.at(cell);
     const float fn = f.norm();
-    const Eigen::Vector2d t1 = fn > 1e-6f ? (f / fn).cast<double>() : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d t1 =
+        fn > 1e-6f ? Eigen::Vector2d((f / fn).cast<double>()) : Eigen::Vector2d::Zero();
     curve = sampleBezier(CubicBezier::fromTangents(p0, t0, p3, t1, params.control_ratio),
                          params.segments);
     const double e = energy.path(curve, best);

@@ -13,7 +13,8 @@ core::Status EnergyOptions::validate() const {
 }
 
 core::Status validatePlanningField(const core::OrField* field) {
-  if (field == nullptr) return core::invalidArgument("planner needs an orientation field (got none)");
+  if (field == nullptr)
+    return core::invalidArgument("planner needs an orientation field (got none)");
   if (field->empty()) return core::invalidArgument("orientation field is empty (0 cells)");
   ORFIELD_RETURN_IF_ERROR(field->geometry().validate().withContext("orientation field"));
   ORFIELD_RETURN_IF_ERROR(field->validate());

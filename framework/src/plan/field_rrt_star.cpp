@@ -238,8 +238,8 @@ core::Status planFieldRrtStar(const plugin::PlanRequest& request, const FieldRrt
   const Eigen::Vector2d root = request.start.translation();
   const double bucket = std::max(params.neighbour_radius_m, 0.05 * params.radius_m);
   Tree tree(root, params.radius_m + params.step_m, bucket);
-  Search search{energy, tree, request.start.heading(),
-                std::cos(params.root_cone_deg * M_PI / 180.0), {}};
+  Search search{
+      energy, tree, request.start.heading(), std::cos(params.root_cone_deg * M_PI / 180.0), {}};
   std::mt19937_64 rng(request.seed);
 
   // Phase 1: grow the tree until the iterations or the phase's share of the budget are spent.
@@ -258,7 +258,8 @@ core::Status planFieldRrtStar(const plugin::PlanRequest& request, const FieldRrt
     const Eigen::Vector2d from = tree.node(near).p;
     const double d = (sample - from).norm();
     if (!(d > 1e-9)) continue;
-    const Eigen::Vector2d q = d <= params.step_m ? sample : from + (sample - from) * (params.step_m / d);
+    const Eigen::Vector2d q =
+        d <= params.step_m ? sample : from + (sample - from) * (params.step_m / d);
     tree.near(q, params.neighbour_radius_m, &search.neighbours);
     double cost = kInf;
     const int parent = search.chooseParent(q, near, &cost);
@@ -283,7 +284,8 @@ core::Status planFieldRrtStar(const plugin::PlanRequest& request, const FieldRrt
     const Eigen::Vector2d t = field.geometry().centreOf(cell);
     tree.near(t, params.neighbour_radius_m, &search.neighbours);
     double cost = kInf;
-    const int parent = search.chooseParent(t, search.neighbours.empty() ? tree.nearest(t) : -1, &cost);
+    const int parent =
+        search.chooseParent(t, search.neighbours.empty() ? tree.nearest(t) : -1, &cost);
     if (parent >= 0 && cost < best_cost) best_cost = cost, best_parent = parent, best_target = t;
   }
 
@@ -303,15 +305,15 @@ core::Status planFieldRrtStar(const plugin::PlanRequest& request, const FieldRrt
   std::vector<Eigen::Vector2d> reversed{best_target};
   for (int n = best_parent; n >= 0; n = tree.node(n).parent) reversed.push_back(tree.node(n).p);
   result->path.points.assign(reversed.rbegin(), reversed.rend());
-  debug.energy = coarse ? FieldEnergy(full, {params.obstacle_weight, free}).path(result->path)
-                        : best_cost;
-  debug.status = cut ? plugin::PlanStatus::kApproximateSolution : plugin::PlanStatus::kExactSolution;
-  debug.note += std::to_string(tree.size() - 1) + " nodes, " + std::to_string(tried) + " of " +
-                std::to_string(ring.size()) + " pseudo targets" +
-                (cut ? ", time budget ran out" : "") +
-                (coarse ? ", searched on 2x2 block means (search energy " +
-                              std::to_string(best_cost) + ")"
-                        : "");
+  debug.energy =
+      coarse ? FieldEnergy(full, {params.obstacle_weight, free}).path(result->path) : best_cost;
+  debug.status =
+      cut ? plugin::PlanStatus::kApproximateSolution : plugin::PlanStatus::kExactSolution;
+  debug.note +=
+      std::to_string(tree.size() - 1) + " nodes, " + std::to_string(tried) + " of " +
+      std::to_string(ring.size()) + " pseudo targets" + (cut ? ", time budget ran out" : "") +
+      (coarse ? ", searched on 2x2 block means (search energy " + std::to_string(best_cost) + ")"
+              : "");
   debug.time_ms = clock.ms();
   return core::Status::ok();
 }

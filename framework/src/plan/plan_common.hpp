@@ -32,9 +32,8 @@ inline core::Status checkRequest(const plugin::PlanRequest& request, plugin::Pla
   const core::Pose2& s = request.start;
   if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) {
     result->debug.status = plugin::PlanStatus::kInvalidStart;
-    return core::invalidArgument("start pose (" + std::to_string(s.x) + ", " +
-                                 std::to_string(s.y) + ", " + std::to_string(s.yaw) +
-                                 ") is not finite");
+    return core::invalidArgument("start pose (" + std::to_string(s.x) + ", " + std::to_string(s.y) +
+                                 ", " + std::to_string(s.yaw) + ") is not finite");
   }
   if (!(request.time_budget_ms > 0.0)) {
     result->debug.status = plugin::PlanStatus::kInvalidInput;

@@ -13,8 +13,7 @@ bool touches8(core::CellIndex a, core::CellIndex b) {
 }  // namespace
 
 std::vector<core::CellIndex> planningCircleCells(const core::GridGeometry& geometry,
-                                                 const Eigen::Vector2d& centre_m,
-                                                 double radius_m) {
+                                                 const Eigen::Vector2d& centre_m, double radius_m) {
   std::vector<core::CellIndex> ring;
   if (!(radius_m > 0.0) || !(geometry.resolution_m > 0.0)) return ring;
   // Dense angular sampling (a quarter of a cell of arc) visits every cell the circle crosses.

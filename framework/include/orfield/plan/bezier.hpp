@@ -23,9 +23,9 @@ struct CubicBezier {
 
   // From start to end with unit tangents (zero tangent: that control point sits on its end
   // point) and control distance `control_ratio` times the chord.
-  static CubicBezier fromTangents(const Eigen::Vector2d& start, const Eigen::Vector2d& start_tangent,
-                                  const Eigen::Vector2d& end, const Eigen::Vector2d& end_tangent,
-                                  double control_ratio) {
+  static CubicBezier fromTangents(const Eigen::Vector2d& start,
+                                  const Eigen::Vector2d& start_tangent, const Eigen::Vector2d& end,
+                                  const Eigen::Vector2d& end_tangent, double control_ratio) {
     const double d = (end - start).norm() * control_ratio;
     return {{start, start + start_tangent * d, end - end_tangent * d, end}};
   }

@@ -11,13 +11,13 @@
 
 namespace orfield::plan {
 
-struct FieldBezierParams {
-  double radius_m = 20.0;             // planning circle radius [m]
-  double control_ratio = 1.0 / 3.0;   // control point distance / chord length
-  int segments = 32;                  // polyline pieces per curve (energy is exact on them)
-  bool use_start_heading = true;      // false: tangent +x whatever the yaw (the reference code)
-  double obstacle_weight = 0.0;       // energy per non-drivable cell when free space exists
-  bool record_candidates = true;      // keep every candidate in the debug record (for pictures)
+struct ORFIELD_API FieldBezierParams {
+  double radius_m = 20.0;            // planning circle radius [m]
+  double control_ratio = 1.0 / 3.0;  // control point distance / chord length
+  int segments = 32;                 // polyline pieces per curve (energy is exact on them)
+  bool use_start_heading = true;     // false: tangent +x whatever the yaw (the reference code)
+  double obstacle_weight = 0.0;      // energy per non-drivable cell when free space exists
+  bool record_candidates = true;     // keep every candidate in the debug record (for pictures)
 
   core::Status validate() const;
 };

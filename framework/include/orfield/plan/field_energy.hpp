@@ -47,7 +47,7 @@ inline double cellEnergy(const Eigen::Vector2f& field, const Eigen::Vector2d& un
   return 1.0 - mm * (1.0 - theta / M_PI);
 }
 
-struct EnergyOptions {
+struct ORFIELD_API EnergyOptions {
   // Added per crossed cell that the free space marks as not drivable (0 = off, the paper).
   double obstacle_weight = 0.0;
   const core::Grid<std::uint8_t>* free_space = nullptr;  // same geometry as the field, or null

@@ -13,7 +13,7 @@
 
 namespace orfield::plan {
 
-struct FieldRrtStarParams {
+struct ORFIELD_API FieldRrtStarParams {
   int iterations = 1000;             // random samples
   double radius_m = 20.0;            // planning disc and circle radius [m]
   double step_m = 1.0;               // steer step [m]

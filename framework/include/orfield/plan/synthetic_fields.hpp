@@ -17,19 +17,19 @@ struct RoadShape {
 
 // A straight road along +x through the ego.
 ORFIELD_API core::OrField straightCorridorField(const core::GridGeometry& geometry,
-                                               const RoadShape& shape = {});
+                                                const RoadShape& shape = {});
 
 // A road along +x that turns left (+y) at a junction `junction_m` ahead: an arc of radius
 // `turn_radius_m` joins the incoming road to the outgoing one.
-ORFIELD_API core::OrField leftTurnField(const core::GridGeometry& geometry, double junction_m = 10.0,
-                                        double turn_radius_m = 6.0, const RoadShape& shape = {});
+ORFIELD_API core::OrField leftTurnField(const core::GridGeometry& geometry, double junction_m = 8.0,
+                                        double turn_radius_m = 4.0, const RoadShape& shape = {});
 
 // Cells within the road's half width are drivable (1), others not (0), for the same layouts.
 ORFIELD_API core::Grid<std::uint8_t> straightCorridorFreeSpace(const core::GridGeometry& geometry,
                                                                const RoadShape& shape = {});
 ORFIELD_API core::Grid<std::uint8_t> leftTurnFreeSpace(const core::GridGeometry& geometry,
-                                                       double junction_m = 10.0,
-                                                       double turn_radius_m = 6.0,
+                                                       double junction_m = 8.0,
+                                                       double turn_radius_m = 4.0,
                                                        const RoadShape& shape = {});
 
 }  // namespace orfield::plan

@@ -1,0 +1,60 @@
+// The field_rrt_star plugin, loaded through the plugin host: profiles, determinism, bad input.
+#include <gtest/gtest.h>
+
+#include "orfield/plan/field_energy.hpp"
+#include "orfield/plan/synthetic_fields.hpp"
+#include "planner_test_util.hpp"
+
+namespace {
+
+orfield::plugin::PlanResult planLeftTurn(orfield::plugin::Planner& planner, std::uint64_t seed) {
+  static const auto field =
+      orfield::plan::leftTurnField(orfield::core::GridGeometry::centred(0.16, 400, 400));
+  orfield::plugin::PlanRequest request;
+  request.field = &field;
+  request.seed = seed;
+  request.time_budget_ms = 5000.0;
+  orfield::plugin::PlanResult result;
+  EXPECT_TRUE(planner.plan(request, &result).isOk());
+  EXPECT_NEAR(result.debug.energy, orfield::plan::FieldEnergy(field).path(result.path), 1e-6);
+  return result;
+}
+
+TEST(FieldRrtStarPlugin, EveryProfilePlansALeftTurn) {
+  for (const char* profile : {"paper_kitti", "paper_campus", "authors_code"}) {
+    orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+    YAML::Node params;
+    params["profile"] = profile;
+    auto planner =
+        orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "field_rrt_star", params);
+    ASSERT_TRUE(planner) << profile;
+    const auto result = planLeftTurn(*planner, 1);
+    EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kExactSolution) << profile;
+    EXPECT_GT(result.path.points.back().y(), 8.0) << profile;
+  }
+}
+
+TEST(FieldRrtStarPlugin, TheSameSeedGivesTheSamePath) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "field_rrt_star");
+  ASSERT_TRUE(planner);
+  const auto a = planLeftTurn(*planner, 11), b = planLeftTurn(*planner, 11);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path.points[i], b.path.points[i]);
+}
+
+TEST(FieldRrtStarPlugin, ReportsANanFieldAsAStatus) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "field_rrt_star");
+  ASSERT_TRUE(planner);
+  auto field = orfield::core::OrField::uniform(orfield::core::GridGeometry::centred(0.5, 50, 50),
+                                               {1.f, 0.f});
+  field.at({3, 3}).y() = std::nanf("");
+  orfield::plugin::PlanRequest request;
+  request.field = &field;
+  orfield::plugin::PlanResult result;
+  EXPECT_EQ(planner->plan(request, &result).code(), orfield::core::StatusCode::kInvalidArgument);
+  EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kInvalidInput);
+}
+
+}  // namespace

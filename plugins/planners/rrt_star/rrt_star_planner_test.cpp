@@ -1,0 +1,86 @@
+// The rrt_star plugin (OMPL RRT*): reaches the local target through free space, deterministic
+// for a seed, budget respected, missing route reported.
+#include <gtest/gtest.h>
+
+#include "orfield/plan/synthetic_fields.hpp"
+#include "planner_test_util.hpp"
+
+namespace {
+
+const auto kGeometry = orfield::core::GridGeometry::centred(0.16, 400, 400);
+
+orfield::core::Observation leftTurnObservation() {
+  orfield::core::Observation obs;
+  obs.geometry = kGeometry;
+  obs.free_space = orfield::plan::leftTurnFreeSpace(kGeometry);
+  obs.route_window.points = {{0.0, 0.0}, {8.0, 0.0}, {12.0, 4.0}, {12.0, 14.0}};
+  return obs;
+}
+
+TEST(RrtStarPlugin, ReachesTheLocalTargetThroughTheFreeSpace) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star");
+  ASSERT_TRUE(planner);
+  const auto obs = leftTurnObservation();
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  request.time_budget_ms = 2000.0;
+  orfield::plugin::PlanResult result;
+  ASSERT_TRUE(planner->plan(request, &result).isOk()) << result.debug.note;
+  EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kExactSolution);
+  ASSERT_GE(result.path.size(), 2u);
+  EXPECT_EQ(result.path.points.front(), Eigen::Vector2d::Zero());
+  EXPECT_LT((result.path.points.back() - Eigen::Vector2d(12.0, 14.0)).norm(), 1.0 + 1e-9);
+  for (const auto& p : result.path.points) {
+    EXPECT_EQ(obs.free_space->at(kGeometry.cellOf(p)), 1) << p.transpose();
+  }
+  EXPECT_TRUE(std::isnan(result.debug.energy)) << "no field given";
+}
+
+TEST(RrtStarPlugin, TheSameSeedGivesTheSamePath) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star");
+  ASSERT_TRUE(planner);
+  const auto obs = leftTurnObservation();
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  request.time_budget_ms = 5000.0;
+  request.seed = 5;
+  orfield::plugin::PlanResult a, b;
+  ASSERT_TRUE(planner->plan(request, &a).isOk());
+  ASSERT_TRUE(planner->plan(request, &b).isOk());
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path.points[i], b.path.points[i]);
+}
+
+TEST(RrtStarPlugin, RespectsTheTimeBudget) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  YAML::Node params;
+  params["iterations"] = 1000000;
+  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star", params);
+  ASSERT_TRUE(planner);
+  const auto obs = leftTurnObservation();
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  request.time_budget_ms = 30.0;
+  orfield::plugin::PlanResult result;
+  ASSERT_TRUE(planner->plan(request, &result).isOk());
+  EXPECT_LT(result.debug.time_ms, 30.0 + 20.0);
+  EXPECT_LT(result.debug.iterations, 1000000);
+}
+
+TEST(RrtStarPlugin, WithoutARouteWindowItSaysSo) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star");
+  ASSERT_TRUE(planner);
+  orfield::core::Observation obs;
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  orfield::plugin::PlanResult result;
+  const auto st = planner->plan(request, &result);
+  EXPECT_EQ(st.code(), orfield::core::StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("route_window"), std::string::npos);
+  EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kInvalidInput);
+}
+
+}  // namespace

@@ -1,0 +1,38 @@
+# Parameters of the `rrt_star` planner (the paper's Modular baseline Mo., method-reference §5.4).
+parameters:
+  iterations:
+    type: int
+    default: 1000
+    min: 1
+    max: 1000000
+    description: RRT* iterations (the time budget may stop it earlier).
+  range_m:
+    type: double
+    default: 1.0
+    min: 0.05
+    max: 100.0
+    description: Longest motion added to the tree in one step [m].
+  goal_tolerance_m:
+    type: double
+    default: 1.0
+    min: 0.01
+    max: 50.0
+    description: A node within this distance of the local target solves the problem [m].
+  goal_bias:
+    type: double
+    default: 0.05
+    min: 0.0
+    max: 1.0
+    description: Probability of sampling the local target instead of a random state.
+  max_target_distance_m:
+    type: double
+    default: 20.0
+    min: 0.5
+    max: 500.0
+    description: A local target farther away is pulled back along its bearing to this distance [m].
+  rewire_factor:
+    type: double
+    default: 1.1
+    min: 1.0
+    max: 10.0
+    description: OMPL RRT* rewiring radius factor.

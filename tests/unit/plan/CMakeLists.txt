@@ -1,0 +1,9 @@
+# Unit tests of framework/src/plan: grid traversal, field energy, planning circle, filters and the
+# Field-Bezier / Field-RRT* algorithms on hand-built fields.
+orfield_add_test(plan_unit_test SOURCES
+  grid_traversal_test.cpp
+  field_energy_test.cpp
+  planning_circle_test.cpp
+  field_filters_test.cpp
+  field_bezier_test.cpp
+  field_rrt_star_test.cpp)
