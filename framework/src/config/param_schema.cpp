@@ -113,7 +113,7 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
     return bad("a map needs 'parameters' or 'open: true'");
   }
   if (node["default"]) spec.default_value = YAML::Clone(node["default"]);
-  if (spec.required && spec.default_value) return bad("a required parameter has no default");
+  if (spec.required && node["default"]) return bad("a required parameter has no default");
   return spec;
 }
 
@@ -211,7 +211,7 @@ const ParamSpec* ParamSchema::find(const std::string& name) const {
 YAML::Node ParamSchema::defaults() const {
   YAML::Node out(YAML::NodeType::Map);
   for (const ParamSpec& p : params) {
-    if (p.default_value) {
+    if (p.default_value && !p.default_value.IsNull()) {  // a default Node() is null, not absent
       out[p.name] = YAML::Clone(p.default_value);
     } else if (p.type == ParamType::kMap && p.nested) {
       YAML::Node nested = p.nested->defaults();

@@ -18,8 +18,8 @@ core::Status BevParams::validate() const {
                                  std::to_string(z_max_m) + ": need finite z_min_m < z_max_m");
   }
   if (density_saturation < 2) {
-    return core::invalidArgument("bev.density_saturation = " +
-                                 std::to_string(density_saturation) + " must be >= 2");
+    return core::invalidArgument("bev.density_saturation = " + std::to_string(density_saturation) +
+                                 " must be >= 2");
   }
   return core::Status::ok();
 }

@@ -8,8 +8,8 @@ constexpr int kSteps[8][2] = {{-1, 0}, {0, 1}, {1, 0}, {0, -1}, {-1, 1}, {1, 1},
 
 // Flood fill of the cells equal to values[seed]; calls visit(k) once per cell.
 template <class T, class Visit>
-void flood(const core::Grid<T>& values, std::size_t seed, bool eight, std::vector<std::int32_t>* stack,
-           std::vector<std::uint8_t>* seen, Visit visit) {
+void flood(const core::Grid<T>& values, std::size_t seed, bool eight,
+           std::vector<std::int32_t>* stack, std::vector<std::uint8_t>* seen, Visit visit) {
   const int rows = values.rows(), cols = values.cols();
   const T v = values.data()[seed];
   stack->clear();
@@ -32,7 +32,8 @@ void flood(const core::Grid<T>& values, std::size_t seed, bool eight, std::vecto
 }
 
 template <class T>
-core::Grid<std::uint8_t> regionOfImpl(const core::Grid<T>& values, core::CellIndex seed, bool eight) {
+core::Grid<std::uint8_t> regionOfImpl(const core::Grid<T>& values, core::CellIndex seed,
+                                      bool eight) {
   core::Grid<std::uint8_t> out(values.geometry(), 0);
   if (!values.contains(seed)) return out;
   std::vector<std::int32_t> stack;

@@ -88,8 +88,10 @@ SampledCurve piecewiseCubic(const std::vector<Eigen::Vector2d>& r, double step_m
     const int steps = std::max(2, static_cast<int>(std::ceil(len / step_m)));
     for (int k = (i == 0 ? 0 : 1); k <= steps; ++k) {
       const double s = static_cast<double>(k) / steps, u = 1.0 - s;
-      const Eigen::Vector2d p = u * u * u * b0 + 3 * u * u * s * b1 + 3 * u * s * s * b2 + s * s * s * b3;
-      const Eigen::Vector2d d = 3 * u * u * (b1 - b0) + 6 * u * s * (b2 - b1) + 3 * s * s * (b3 - b2);
+      const Eigen::Vector2d p =
+          u * u * u * b0 + 3 * u * u * s * b1 + 3 * u * s * s * b2 + s * s * s * b3;
+      const Eigen::Vector2d d =
+          3 * u * u * (b1 - b0) + 6 * u * s * (b2 - b1) + 3 * s * s * (b3 - b2);
       pushSample(&out, p, d);
     }
   }

@@ -96,7 +96,8 @@ NearestSeed nearestSeedTransform(const core::GridGeometry& g,
     std::sort(list.begin(), list.end());
     std::size_t j = 0;
     for (int r = 0; r < rows; ++r) {
-      while (j + 1 < list.size() && std::abs(list[j + 1].first - r) <= std::abs(list[j].first - r)) {
+      while (j + 1 < list.size() &&
+             std::abs(list[j + 1].first - r) <= std::abs(list[j].first - r)) {
         ++j;
       }
       const float d = static_cast<float>(list[j].first - r);

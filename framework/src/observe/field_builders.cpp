@@ -51,8 +51,8 @@ void fillBackInside(const core::Grid<std::uint8_t>& free, core::OrField* field) 
     const std::int32_t n = nearest.data()[k];
     if (n < 0) continue;
     const int r = static_cast<int>(k) / cols, c = static_cast<int>(k) % cols;
-    field->vectors().data()[k] = cellToBody(static_cast<float>(n / cols - r),
-                                            static_cast<float>(n % cols - c));
+    field->vectors().data()[k] =
+        cellToBody(static_cast<float>(n / cols - r), static_cast<float>(n % cols - c));
   }
 }
 
@@ -97,7 +97,8 @@ GradientField gradientField(const core::Grid<std::uint8_t>& free,
   core::Grid<std::int32_t> nearest_free;
   core::Grid<float> s_out = maskDistance(outside, &nearest_free);
   for (std::size_t k = 0; k < free.size(); ++k) {
-    if (!free.data()[k] || !std::isfinite(s_in.data()[k])) s_in.data()[k] = free.data()[k] ? 1e4f : 0.f;
+    if (!free.data()[k] || !std::isfinite(s_in.data()[k]))
+      s_in.data()[k] = free.data()[k] ? 1e4f : 0.f;
     if (free.data()[k] || !std::isfinite(s_out.data()[k])) s_out.data()[k] = 0.f;
   }
   const core::Grid<Eigen::Vector2f> g_in = sobel5(s_in);

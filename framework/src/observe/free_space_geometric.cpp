@@ -131,20 +131,24 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
       ground.data()[k] = 1;
     }
   }
-  // Height-step / slope test between 4-neighbouring ground cells: both sides of a curb go.
-  const double max_dh = std::max(p.max_step_m, g.resolution_m * std::tan(p.max_slope_deg * M_PI / 180.0));
+  // Height-step / slope test between 8-neighbouring ground cells: both sides of a curb go.
+  const double max_dh =
+      std::max(p.max_step_m, g.resolution_m * std::tan(p.max_slope_deg * M_PI / 180.0));
   Mask step(g, 0);
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
       const std::size_t k = static_cast<std::size_t>(r) * g.cols + c;
       if (!ground.data()[k]) continue;
       const float hk = gsum[k] / std::max<float>(1.f, gcount[k]);
-      const std::size_t nb[2] = {k + 1, k + g.cols};
-      const bool ok[2] = {c + 1 < g.cols, r + 1 < g.rows};
-      for (int t = 0; t < 2; ++t) {
-        if (!ok[t] || !ground.data()[nb[t]]) continue;
-        const float hn = gsum[nb[t]] / std::max<float>(1.f, gcount[nb[t]]);
-        if (std::abs(hn - hk) > max_dh) step.data()[k] = step.data()[nb[t]] = 1;
+      static constexpr int kHalf[4][2] = {
+          {0, 1}, {1, -1}, {1, 0}, {1, 1}};  // the other half is symmetric
+      for (const auto& d : kHalf) {
+        const int nr = r + d[0], nc = c + d[1];
+        if (nr >= g.rows || nc < 0 || nc >= g.cols) continue;
+        const std::size_t nk = static_cast<std::size_t>(nr) * g.cols + nc;
+        if (!ground.data()[nk]) continue;
+        const float hn = gsum[nk] / std::max<float>(1.f, gcount[nk]);
+        if (std::abs(hn - hk) > max_dh) step.data()[k] = step.data()[nk] = 1;
       }
     }
   }
@@ -173,7 +177,8 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
   const int pr = p.ego_pad_radius_cells;
   for (int r = ego.row - pr; r <= ego.row + pr; ++r) {
     for (int c = ego.col - pr; c <= ego.col + pr; ++c) {
-      if (!g.contains({r, c}) || (r - ego.row) * (r - ego.row) + (c - ego.col) * (c - ego.col) > pr * pr) {
+      if (!g.contains({r, c}) ||
+          (r - ego.row) * (r - ego.row) + (c - ego.col) * (c - ego.col) > pr * pr) {
         continue;
       }
       if (!obstacle.at(r, c)) free.at(r, c) = 1;

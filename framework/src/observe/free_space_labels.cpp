@@ -11,11 +11,11 @@ namespace orfield::observe {
 core::Status LabelFreeSpaceParams::validate() const {
   if (drivable.empty()) return core::invalidArgument("free_space.drivable must list >= 1 class");
   auto range = [](const char* name, int v, int lo, int hi) {
-    return (v < lo || v > hi) ? core::invalidArgument(std::string("free_space.") + name + " = " +
-                                                      std::to_string(v) + " must be within [" +
-                                                      std::to_string(lo) + ", " +
-                                                      std::to_string(hi) + "]")
-                              : core::Status::ok();
+    return (v < lo || v > hi)
+               ? core::invalidArgument(std::string("free_space.") + name + " = " +
+                                       std::to_string(v) + " must be within [" +
+                                       std::to_string(lo) + ", " + std::to_string(hi) + "]")
+               : core::Status::ok();
   };
   ORFIELD_RETURN_IF_ERROR(range("ego_pad_radius_cells", ego_pad_radius_cells, 0, 1000));
   ORFIELD_RETURN_IF_ERROR(range("fill_radius_cells", fill_radius_cells, 0, 1000));
@@ -42,10 +42,10 @@ void fillFromNearest(core::Grid<std::uint16_t>* labels, int radius) {
 }  // namespace
 
 Mask componentNear(const Mask& mask, core::CellIndex seed) {
-  if (mask.contains(seed) && mask.at(seed)) return regionOfMask(mask, seed, true);
+  if (mask.contains(seed) && mask.at(seed)) return regionOfMask(mask, seed, false);
   const auto near = nearestFreeCell(mask, seed);
   if (!near) return Mask(mask.geometry(), 0);
-  return regionOfMask(mask, *near, true);
+  return regionOfMask(mask, *near, false);
 }
 
 core::Grid<std::uint16_t> padLabels(const core::Grid<std::uint16_t>& labels,

@@ -16,7 +16,7 @@ DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
   std::vector<Item> storage;
   storage.reserve(g.cellCount() / 4);
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open(std::greater<>{},
-                                                                     std::move(storage));
+                                                                    std::move(storage));
   float* cost = out.cost.data();
   std::int8_t* parent = out.parent.data();
   const std::uint8_t* m = mask.data();

@@ -176,7 +176,8 @@ core::Expected<RouteWindow> extractRouteWindow(const core::Path& route_map, std:
   }
   RouteWindow out;
   const core::Pose2 to_ego = ego_in_map.inverse();
-  for (std::size_t i = cut_lo; i <= cut_hi; ++i) out.points.points.push_back(to_ego.transform(window[i]));
+  for (std::size_t i = cut_lo; i <= cut_hi; ++i)
+    out.points.points.push_back(to_ego.transform(window[i]));
   out.matched = m - cut_lo;
   out.route_begin = lo + cut_lo;
   return out;

@@ -1,5 +1,6 @@
 # framework/src/observe: the observation pipeline (BEV, aggregation, free space, route window,
-# curves, EDT / Dijkstra helpers, training labels).
+# curves, EDT / Dijkstra helpers, training labels, pictures). PCL is used by
+# free_space_geometric.cpp only, OpenCV by picture.cpp only.
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/bev_raster.cpp
   ${CMAKE_CURRENT_LIST_DIR}/route_window.cpp
@@ -7,4 +8,21 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/grid_dijkstra.cpp
   ${CMAKE_CURRENT_LIST_DIR}/curve.cpp
   ${CMAKE_CURRENT_LIST_DIR}/initial_field.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/field_builders.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/components.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/free_space_labels.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/free_space_geometric.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/observer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/training_labels.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dataset_format.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dataset_builder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sequence_frame.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/field_set.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/picture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render.cpp
 )
+orfield_find_pcl()
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+target_link_libraries(orfield_framework PRIVATE orfield::pcl nlohmann_json::nlohmann_json
+                      opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(orfield_framework SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

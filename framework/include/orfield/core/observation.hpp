@@ -18,15 +18,15 @@
 namespace orfield::core {
 
 struct Observation {
-  GridGeometry geometry;                        // the BEV grid, ego-centred body frame
-  Pose2 ego_in_map;                             // planar ego pose in the map frame
-  Grid<std::array<float, 3>> bev;               // mean intensity, max height, density (each 0..1)
+  GridGeometry geometry;                         // the BEV grid, ego-centred body frame
+  Pose2 ego_in_map;                              // planar ego pose in the map frame
+  Grid<std::array<float, 3>> bev;                // mean intensity, max height, density (each 0..1)
   std::optional<Grid<std::uint8_t>> free_space;  // 1 = drivable, when a free-space source is set
-  Path route_window;                            // local OSM route in the ego frame [m]
-  Path curve;                                   // its smooth curve (Bezier) [m]
-  std::optional<OrField> initial_field;         // tangent of the nearest curve point
-  std::optional<Grid<float>> distance_map;      // distance to the curve, normalised to [0, 1]
-  std::shared_ptr<const Frame> frame;           // the source frame (ground truth: oracles only)
+  Path route_window;                             // local OSM route in the ego frame [m]
+  Path curve;                                    // its smooth curve (Bezier) [m]
+  std::optional<OrField> initial_field;          // tangent of the nearest curve point
+  std::optional<Grid<float>> distance_map;       // distance to the curve, normalised to [0, 1]
+  std::shared_ptr<const Frame> frame;            // the source frame (ground truth: oracles only)
   // Oracle free space from the full (past + future) observation, when the frame has one.
   std::optional<Grid<std::uint8_t>> full_free_space;
   std::optional<Grid<std::uint16_t>> labels;  // semantic class per cell, when the scan has labels

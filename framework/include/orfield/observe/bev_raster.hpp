@@ -17,11 +17,11 @@ namespace orfield::observe {
 using BevGrid = core::Grid<std::array<float, 3>>;
 
 struct ORFIELD_API BevParams {
-  core::GridGeometry geometry;     // default: +-32 m at 0.16 m (400 x 400), ego at the centre
-  double sensor_height_m = 1.73;   // added to z so that the ground is near 0 (KITTI: 1.73 m)
-  double z_min_m = -2.5;           // height window above the ground [m]
+  core::GridGeometry geometry;    // default: +-32 m at 0.16 m (400 x 400), ego at the centre
+  double sensor_height_m = 1.73;  // added to z so that the ground is near 0 (KITTI: 1.73 m)
+  double z_min_m = -2.5;          // height window above the ground [m]
   double z_max_m = 3.5;
-  int density_saturation = 64;     // density = min(1, ln(c + 1) / ln(density_saturation))
+  int density_saturation = 64;  // density = min(1, ln(c + 1) / ln(density_saturation))
 
   core::Status validate() const;
 };

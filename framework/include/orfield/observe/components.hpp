@@ -13,8 +13,7 @@ namespace orfield::observe {
 // Component id per cell (>= 1) for cells with mask != 0, 0 elsewhere; *sizes[id] = cell count
 // (sizes[0] = 0).
 ORFIELD_API core::Grid<std::int32_t> labelComponents(const core::Grid<std::uint8_t>& mask,
-                                                     bool eight_connected,
-                                                     std::vector<int>* sizes);
+                                                     bool eight_connected, std::vector<int>* sizes);
 
 // The cells connected to `seed` whose value equals the seed's (1 in the result, else 0);
 // an out-of-grid seed gives an all-zero mask.

@@ -19,9 +19,9 @@ ORFIELD_API core::Expected<CurveKind> parseCurveKind(const std::string& name);
 
 struct ORFIELD_API CurveParams {
   CurveKind kind = CurveKind::kPaperQuadratic;
-  int quadratic_samples = 101;    // paper: t = i / 100, i = 0..100
-  double cubic_step_m = 0.16;     // sample spacing of the piecewise cubic [m]
-  double rdp_epsilon_m = 1.0;     // vertices of the piecewise cubic
+  int quadratic_samples = 101;  // paper: t = i / 100, i = 0..100
+  double cubic_step_m = 0.16;   // sample spacing of the piecewise cubic [m]
+  double rdp_epsilon_m = 1.0;   // vertices of the piecewise cubic
 
   core::Status validate() const;
 };
@@ -36,6 +36,7 @@ struct ORFIELD_API SampledCurve {
 };
 
 // Fits the curve to a route window (driving order). Fails on fewer than 2 distinct points.
-ORFIELD_API core::Expected<SampledCurve> fitCurve(const core::Path& route, const CurveParams& params);
+ORFIELD_API core::Expected<SampledCurve> fitCurve(const core::Path& route,
+                                                  const CurveParams& params);
 
 }  // namespace orfield::observe

@@ -39,8 +39,8 @@ struct GradientField {
 };
 
 struct GradientFieldOptions {
-  float ridge_epsilon = 1e-3f;      // |5x5 Sobel| below this (per unit EDT) is a ridge
-  bool fill_ridges = true;          // ridges take the Dijkstra direction (else length 0)
+  float ridge_epsilon = 1e-3f;  // |5x5 Sobel| below this (per unit EDT) is a ridge
+  bool fill_ridges = true;      // ridges take the Dijkstra direction (else length 0)
 };
 
 // Gr.: the perpendicular of the 5 x 5 Sobel gradient of the free-space EDT, flipped to agree

@@ -20,11 +20,11 @@ using Mask = core::Grid<std::uint8_t>;
 
 struct ORFIELD_API LabelFreeSpaceParams {
   std::vector<std::uint16_t> drivable = {40, 44, 60};  // SemanticKITTI road, parking, marking
-  std::uint16_t pad_label = 40;    // unlabelled cells near the ego become this (paper: road)
-  int ego_pad_radius_cells = 20;   // paper: 20 cells (3.2 m)
-  int fill_radius_cells = 10;      // unlabelled cells take the nearest label within this
-  int min_region_cells = 40;       // smaller 4-connected same-label regions are erased
-  bool connected_to_ego = true;    // keep only the drivable region that holds the ego cell
+  std::uint16_t pad_label = 40;   // unlabelled cells near the ego become this (paper: road)
+  int ego_pad_radius_cells = 20;  // paper: 20 cells (3.2 m)
+  int fill_radius_cells = 10;     // unlabelled cells take the nearest label within this
+  int min_region_cells = 40;      // smaller 4-connected same-label regions are erased
+  bool connected_to_ego = true;   // keep only the drivable region that holds the ego cell
 
   core::Status validate() const;
 };
@@ -36,16 +36,17 @@ ORFIELD_API Mask freeSpaceFromLabels(const core::Grid<std::uint16_t>& labels,
                                      const LabelFreeSpaceParams& params);
 
 struct ORFIELD_API GeometricFreeSpaceParams {
-  double plane_distance_m = 0.15;    // RANSAC inlier distance
-  int plane_iterations = 60;         // RANSAC iterations
-  double plane_radius_m = 20.0;      // points within this radius fit the plane
-  int plane_max_points = 6000;       // subsample for the fit
-  double obstacle_height_m = 0.25;   // a point this far above the ground blocks its cell
-  double clearance_m = 2.0;          // points higher than this (trees, signs) are ignored
-  double max_step_m = 0.12;          // ground-height step between neighbouring cells (curbs)
-  double max_slope_deg = 15.0;       // ground slope allowed between neighbouring cells
-  int close_radius_cells = 2;        // fills the ring gaps between scan lines
-  int ego_pad_radius_cells = 20;     // the ego's own footprint is unobserved: free
+  double plane_distance_m = 0.15;   // RANSAC inlier distance
+  int plane_iterations = 60;        // RANSAC iterations
+  double plane_radius_m = 20.0;     // points within this radius fit the plane
+  int plane_max_points = 6000;      // subsample for the fit
+  double obstacle_height_m = 0.25;  // a point this far above the ground blocks its cell
+  double clearance_m = 2.0;         // points higher than this (trees, signs) are ignored
+  double max_step_m = 0.12;         // ground-height step between neighbouring cells (curbs)
+  double max_slope_deg = 15.0;      // ground slope allowed between neighbouring cells
+  int close_radius_cells = 2;       // fills the ring gaps between scan lines
+  int ego_pad_radius_cells = 40;    // unobserved, non-obstacle cells this close are free (the
+                                    // lowest beam meets the ground about 5 m out)
   bool connected_to_ego = true;
 
   core::Status validate() const;
@@ -59,7 +60,7 @@ ORFIELD_API core::Expected<Mask> geometricFreeSpace(const core::PointCloud& clou
 // Intersection over union of the 1-cells of two masks of the same geometry (1 if both empty).
 ORFIELD_API double maskIoU(const Mask& a, const Mask& b);
 
-// Keeps the component of `mask` (8-connected) that holds `seed`, or the component nearest to it
+// Keeps the component of `mask` (4-connected) that holds `seed`, or the component nearest to it
 // when the seed cell is not free.
 ORFIELD_API Mask componentNear(const Mask& mask, core::CellIndex seed);
 

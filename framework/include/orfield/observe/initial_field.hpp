@@ -20,7 +20,8 @@ struct InitialFieldParams {
 
 // Fills *field and *distance (either may be null) on `geometry` from the curve samples.
 // An empty curve gives a zero field and a zero distance map.
-ORFIELD_API void initialFieldFromCurve(const SampledCurve& curve, const core::GridGeometry& geometry,
+ORFIELD_API void initialFieldFromCurve(const SampledCurve& curve,
+                                       const core::GridGeometry& geometry,
                                        const InitialFieldParams& params, core::OrField* field,
                                        core::Grid<float>* distance);
 

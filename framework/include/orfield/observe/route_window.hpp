@@ -16,12 +16,12 @@
 namespace orfield::observe {
 
 struct ORFIELD_API RouteWindowParams {
-  double swath_m = 32.0;          // keep route points within this distance of the matched point
-  double rdp_epsilon_m = 1.0;     // RDP tolerance used to find rapid turns [m]
-  double uturn_cos = -0.9;        // an RDP vertex whose segments' cosine is below this is a U-turn
+  double swath_m = 32.0;           // keep route points within this distance of the matched point
+  double rdp_epsilon_m = 1.0;      // RDP tolerance used to find rapid turns [m]
+  double uturn_cos = -0.9;         // an RDP vertex whose segments' cosine is below this is a U-turn
   double heading_gate_deg = 90.0;  // causal: route direction within this of the ego heading
-  double max_advance_m = 30.0;    // causal: how far along the route one update may move [m]
-  double max_offset_m = 40.0;     // causal: a match farther than this from the ego is "lost"
+  double max_advance_m = 30.0;     // causal: how far along the route one update may move [m]
+  double max_offset_m = 40.0;      // causal: a match farther than this from the ego is "lost"
 
   core::Status validate() const;
 };
@@ -48,11 +48,12 @@ class ORFIELD_API CausalRouteLocaliser {
 // The paper's evaluation alignment: DTW between the whole trajectory and the whole route; for
 // every trajectory index the geometrically closest of its matched route indices. Non-causal:
 // uses the future trajectory, for evaluation only. Empty when either input is empty.
-ORFIELD_API std::vector<std::size_t> dtwAlign(const core::Path& trajectory, const core::Path& route);
+ORFIELD_API std::vector<std::size_t> dtwAlign(const core::Path& trajectory,
+                                              const core::Path& route);
 
 struct RouteWindow {
-  core::Path points;           // the local route in the ego frame [m], in driving order
-  std::size_t matched = 0;     // index in `points` of the matched route point
+  core::Path points;            // the local route in the ego frame [m], in driving order
+  std::size_t matched = 0;      // index in `points` of the matched route point
   std::size_t route_begin = 0;  // route index of points.points.front()
 };
 

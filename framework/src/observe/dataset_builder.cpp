@@ -1,0 +1,155 @@
+#include "orfield/observe/dataset_builder.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+#include "orfield/config/yaml_util.hpp"
+#include "orfield/io/atomic_file.hpp"
+#include "orfield/observe/dataset_format.hpp"
+#include "orfield/observe/sequence_frame.hpp"
+
+namespace orfield::observe {
+
+namespace {
+
+template <class T>
+core::Status readKey(const YAML::Node& node, const std::string& section, const std::string& key,
+                     T* out) {
+  if (!node[key]) return core::Status::ok();
+  try {
+    *out = node[key].as<T>();
+  } catch (const YAML::Exception&) {
+    return core::invalidArgument(section + "." + key + " has the wrong type");
+  }
+  return core::Status::ok();
+}
+
+}  // namespace
+
+core::Expected<DatasetConfig> DatasetConfig::fromFile(const std::filesystem::path& file) {
+  auto root = config::loadYamlFile(file);
+  if (!root) return root.status();
+  DatasetConfig c;
+  const YAML::Node d = (*root)["dataset"];
+  if (!d || !d.IsMap() || !d["sequence"]) {
+    return core::invalidArgument(file.string() +
+                                 ": dataset.sequence (a KITTI sequence folder) is required");
+  }
+  for (const auto& kv : d) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "sequence" && k != "first_frame" && k != "last_frame" && k != "frame_step" &&
+        k != "samples_per_frame" && k != "seed") {
+      return core::invalidArgument(file.string() + ": dataset." + k + " is not a known key");
+    }
+  }
+  std::string seq;
+  ORFIELD_RETURN_IF_ERROR(readKey(d, "dataset", "sequence", &seq));
+  c.sequence = std::filesystem::path(seq).is_absolute() ? std::filesystem::path(seq)
+                                                        : file.parent_path() / seq;
+  ORFIELD_RETURN_IF_ERROR(readKey(d, "dataset", "first_frame", &c.first_frame));
+  ORFIELD_RETURN_IF_ERROR(readKey(d, "dataset", "last_frame", &c.last_frame));
+  ORFIELD_RETURN_IF_ERROR(readKey(d, "dataset", "frame_step", &c.frame_step));
+  ORFIELD_RETURN_IF_ERROR(readKey(d, "dataset", "samples_per_frame", &c.samples_per_frame));
+  ORFIELD_RETURN_IF_ERROR(readKey(d, "dataset", "seed", &c.seed));
+  if (c.first_frame < 0 || c.frame_step < 1 || c.samples_per_frame < 1 ||
+      c.samples_per_frame > 1000) {
+    return core::invalidArgument(file.string() +
+                                 ": dataset.first_frame >= 0, frame_step >= 1 and "
+                                 "samples_per_frame in [1, 1000] are required");
+  }
+  auto obs = ObserverParams::fromYaml((*root)["observation"]);
+  if (!obs) return obs.status().withContext(file.string());
+  c.observation = *obs;
+  const YAML::Node l = (*root)["labels"];
+  if (l) {
+    TrainingLabelParams& p = c.labels;
+    for (const auto& kv : l) {
+      const std::string k = kv.first.as<std::string>();
+      double* dv = k == "min_route_m"          ? &p.min_route_m
+                   : k == "shift_m"            ? &p.shift_m
+                   : k == "rotation_noise_deg" ? &p.rotation_noise_deg
+                   : k == "p_augment"          ? &p.p_augment
+                   : k == "p_rotate"           ? &p.p_rotate
+                   : k == "p_flip"             ? &p.p_flip
+                   : k == "p_dropout"          ? &p.p_dropout
+                   : k == "dropout_fraction"   ? &p.dropout_fraction
+                                               : nullptr;
+      if (dv == nullptr)
+        return core::invalidArgument(file.string() + ": labels." + k + " is not a known key");
+      ORFIELD_RETURN_IF_ERROR(readKey(l, "labels", k, dv));
+    }
+    ORFIELD_RETURN_IF_ERROR(p.validate().withContext(file.string()));
+  }
+  return c;
+}
+
+core::Expected<DatasetSummary> buildDataset(
+    const DatasetConfig& c, const std::filesystem::path& out,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
+  auto seq = io::KittiSequence::open(c.sequence);
+  if (!seq) return seq.status();
+  if (!seq->hasScans())
+    return core::failedPrecondition(c.sequence.string() + " has no velodyne scans");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return core::ioError("cannot create " + out.string() + ": " + ec.message());
+  std::size_t scans = 0;
+  while (std::filesystem::exists(seq->scanPath(scans))) ++scans;
+  const long last = c.last_frame < 0 ? static_cast<long>(scans) - 1
+                                     : std::min<long>(c.last_frame, static_cast<long>(scans) - 1);
+  std::vector<long> frames;
+  for (long i = c.first_frame; i <= last; i += c.frame_step) frames.push_back(i);
+  std::mt19937_64 rng(c.seed);
+  DatasetSummary summary;
+  double label_ms = 0.0;
+  nlohmann::json index = nlohmann::json::array();
+  const BevParams& bev = c.observation.bev;
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    auto frame = loadSequenceFrame(*seq, static_cast<std::size_t>(frames[n]), {});
+    if (!frame) return frame.status();
+    const BevGrid partial = rasterizeBev(frame->cloud, bev);
+    const core::PointCloud& full = frame->ground_truth->full_observation;
+    Mask free;
+    if (full.hasLabels()) {
+      free = freeSpaceFromLabels(rasterizeLabels(full, bev), c.observation.label_free_space);
+    } else {
+      auto g = geometricFreeSpace(full, bev, c.observation.geometric_free_space);
+      if (!g) return g.status();
+      free = std::move(g.value());
+    }
+    // Blind: cells the full observation never saw (no point) that are not free.
+    const BevGrid full_bev = rasterizeBev(full, bev);
+    Mask blind(bev.geometry, 0);
+    for (std::size_t k = 0; k < blind.size(); ++k) {
+      blind.data()[k] = (full_bev.data()[k][2] == 0.f && !free.data()[k]) ? 1 : 0;
+    }
+    for (int s = 0; s < c.samples_per_frame; ++s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto sample = makeTrainingSample(partial, free, blind, c.labels, &rng);
+      label_ms +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (!sample) return sample.status();
+      char name[64];
+      std::snprintf(name, sizeof(name), "sample_%06zu", summary.samples);
+      ORFIELD_RETURN_IF_ERROR(writeSample(out, name, toTensors(*sample)));
+      index.push_back({{"name", name}, {"frame", frames[n]}, {"has_route", sample->has_route}});
+      ++summary.samples;
+      summary.with_route += sample->has_route;
+    }
+    if (progress) progress(n + 1, frames.size());
+  }
+  summary.label_ms_per_sample =
+      summary.samples ? label_ms / static_cast<double>(summary.samples) : 0.0;
+  nlohmann::json doc{{"format", "orfield-sample-v1"},
+                     {"sequence", c.sequence.string()},
+                     {"rows", bev.geometry.rows},
+                     {"cols", bev.geometry.cols},
+                     {"resolution_m", bev.geometry.resolution_m},
+                     {"samples", index}};
+  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(out / "index.json", doc.dump(2) + "\n"));
+  return summary;
+}
+
+}  // namespace orfield::observe

@@ -1,0 +1,207 @@
+#include "orfield/observe/training_labels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "orfield/observe/components.hpp"
+#include "orfield/observe/curve.hpp"
+#include "orfield/observe/distance_transform.hpp"
+#include "orfield/observe/field_builders.hpp"
+#include "orfield/observe/grid_dijkstra.hpp"
+#include "orfield/observe/initial_field.hpp"
+
+namespace orfield::observe {
+
+core::Status TrainingLabelParams::validate() const {
+  auto prob = [](const char* name, double v) {
+    return (v >= 0.0 && v <= 1.0) ? core::Status::ok()
+                                  : core::invalidArgument(std::string("labels.") + name + " = " +
+                                                          std::to_string(v) + " must be in [0, 1]");
+  };
+  ORFIELD_RETURN_IF_ERROR(prob("p_augment", p_augment));
+  ORFIELD_RETURN_IF_ERROR(prob("p_rotate", p_rotate));
+  ORFIELD_RETURN_IF_ERROR(prob("p_flip", p_flip));
+  ORFIELD_RETURN_IF_ERROR(prob("p_dropout", p_dropout));
+  ORFIELD_RETURN_IF_ERROR(prob("dropout_fraction", dropout_fraction));
+  if (border_cells < 0 || major_blind_cells < 1 || min_frontier_cells < 1) {
+    return core::invalidArgument(
+        "labels.border_cells >= 0, major_blind_cells >= 1 and "
+        "min_frontier_cells >= 1 are required");
+  }
+  if (!(min_route_m >= 0.0) || !(shift_m >= 0.0) || !(rotation_noise_deg >= 0.0)) {
+    return core::invalidArgument(
+        "labels.min_route_m, shift_m and rotation_noise_deg "
+        "must be >= 0");
+  }
+  return core::Status::ok();
+}
+
+core::Grid<std::int32_t> frontierClusters(const core::Grid<std::uint8_t>& free,
+                                          const core::Grid<std::uint8_t>& blind,
+                                          const TrainingLabelParams& p, int* count) {
+  const core::GridGeometry& g = free.geometry();
+  std::vector<int> blind_sizes;
+  const core::Grid<std::int32_t> blind_ids = labelComponents(blind, false, &blind_sizes);
+  core::Grid<std::int32_t> nearest;
+  (void)maskDistance(free, &nearest);  // nearest non-free cell of every free cell
+  core::Grid<std::uint8_t> frontier(g, 0);
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      const std::size_t k = g.linearIndex({r, c});
+      if (!free.data()[k]) continue;
+      const bool border = r < p.border_cells || c < p.border_cells ||
+                          r >= g.rows - p.border_cells || c >= g.cols - p.border_cells;
+      const std::int32_t n = nearest.data()[k];
+      const bool polluted = n >= 0 && blind_ids.data()[n] > 0 &&
+                            blind_sizes[blind_ids.data()[n]] >= p.major_blind_cells;
+      frontier.data()[k] = (border || polluted) ? 1 : 0;
+    }
+  }
+  std::vector<int> sizes;
+  core::Grid<std::int32_t> ids = labelComponents(frontier, false, &sizes);
+  std::vector<std::int32_t> remap(sizes.size(), 0);
+  int next = 0;
+  for (std::size_t i = 1; i < sizes.size(); ++i) {
+    if (sizes[i] >= p.min_frontier_cells) remap[i] = ++next;
+  }
+  for (auto& v : ids.values()) v = remap[v];
+  if (count) *count = next;
+  return ids;
+}
+
+namespace {
+
+// Inverse warp: output cell centre -> source cell (nearest), about the grid centre, with
+// rotation `theta` (body frame, counter-clockwise) and an optional left/right mirror.
+struct Warp {
+  double theta = 0.0;
+  bool flip = false;
+  // Body-frame map of the augmentation: p_out = R * F * p_in.
+  Eigen::Vector2d forward(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d q(p.x(), flip ? -p.y() : p.y());
+    return Eigen::Rotation2Dd(theta) * q;
+  }
+  Eigen::Vector2d inverse(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d q = Eigen::Rotation2Dd(-theta) * p;
+    return {q.x(), flip ? -q.y() : q.y()};
+  }
+  bool identity() const { return theta == 0.0 && !flip; }
+};
+
+template <class T>
+core::Grid<T> warpGrid(const core::Grid<T>& in, const Warp& w, const T& fill) {
+  if (w.identity()) return in;
+  const core::GridGeometry& g = in.geometry();
+  core::Grid<T> out(g, fill);
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      const core::CellIndex src = g.cellOf(w.inverse(g.centreOf({r, c})));
+      if (g.contains(src)) out.at(r, c) = in.at(src);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
+                                                  const core::Grid<std::uint8_t>& free,
+                                                  const core::Grid<std::uint8_t>& blind,
+                                                  const TrainingLabelParams& p,
+                                                  std::mt19937_64* rng) {
+  ORFIELD_RETURN_IF_ERROR(p.validate());
+  const core::GridGeometry& g = free.geometry();
+  if (!(bev.geometry() == g) || !(blind.geometry() == g)) {
+    return core::invalidArgument(
+        "training sample: bev, free space and blind grids differ in geometry");
+  }
+  TrainingSample s;
+  s.bev = bev;
+  s.mask = core::Grid<std::uint8_t>(g, 0);
+  s.target_angle = core::Grid<float>(g, 0.f);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+
+  // Frontiers, the target one, and the first other frontier far enough along free space.
+  int n_frontiers = 0;
+  const core::Grid<std::int32_t> clusters = frontierClusters(free, blind, p, &n_frontiers);
+  std::vector<std::vector<core::CellIndex>> cells(n_frontiers + 1);
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      if (clusters.at(r, c) > 0) cells[clusters.at(r, c)].push_back({r, c});
+    }
+  }
+  auto centreCell = [&](int id) {  // the cluster cell nearest the cluster's centroid
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    for (const auto& c : cells[id]) m += Eigen::Vector2d(c.row, c.col);
+    m /= static_cast<double>(cells[id].size());
+    return *std::min_element(cells[id].begin(), cells[id].end(), [&](auto a, auto b) {
+      return (Eigen::Vector2d(a.row, a.col) - m).squaredNorm() <
+             (Eigen::Vector2d(b.row, b.col) - m).squaredNorm();
+    });
+  };
+  std::vector<int> order(n_frontiers);
+  std::iota(order.begin(), order.end(), 1);
+  std::shuffle(order.begin(), order.end(), *rng);
+  std::vector<core::CellIndex> route_cells;
+  int target = 0;
+  if (n_frontiers >= 2) {
+    target = order[0];
+    const DijkstraResult d = gridDijkstra(free, {centreCell(target)});
+    for (std::size_t i = 1; i < order.size() && route_cells.empty(); ++i) {
+      const core::CellIndex start = centreCell(order[i]);
+      if (d.reached(start) && d.cost.at(start) * g.resolution_m > p.min_route_m)
+        route_cells = traceToSource(d, start);
+    }
+  }
+  // Noise (the whole route shifted and turned) and the augmentation draw.
+  Warp warp;
+  bool dropout = false;
+  if (u01(*rng) < p.p_augment) {
+    if (u01(*rng) < p.p_rotate) warp.theta = 2.0 * M_PI * u01(*rng);
+    warp.flip = u01(*rng) < p.p_flip;
+    dropout = u01(*rng) < p.p_dropout;
+  }
+  if (!route_cells.empty()) {
+    s.has_route = true;
+    const Eigen::Vector2d shift_m((2.0 * u01(*rng) - 1.0) * p.shift_m,
+                                  (2.0 * u01(*rng) - 1.0) * p.shift_m);
+    const double rot = (2.0 * u01(*rng) - 1.0) * p.rotation_noise_deg * M_PI / 180.0;
+    for (const core::CellIndex& c : route_cells) {
+      const Eigen::Vector2d q = Eigen::Rotation2Dd(rot) * g.centreOf(c) + shift_m;
+      s.route.points.push_back(warp.forward(q));
+    }
+    // Label field towards the target frontier, its mask, then warped like everything else.
+    const GradientField label = gradientField(free, cells[target]);
+    core::Grid<Eigen::Vector2f> v =
+        warpGrid(label.field.vectors(), warp, Eigen::Vector2f(Eigen::Vector2f::Zero()));
+    core::Grid<std::uint8_t> m = warpGrid(label.supervised, warp, std::uint8_t{0});
+    const Eigen::Matrix2f lin = [&] {
+      Eigen::Matrix2f f = Eigen::Matrix2f::Identity();
+      if (warp.flip) f(1, 1) = -1.f;
+      return Eigen::Matrix2f(Eigen::Rotation2Df(static_cast<float>(warp.theta)).toRotationMatrix() *
+                             f);
+    }();
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const Eigen::Vector2f t = lin * v.data()[k];
+      s.target_angle.data()[k] = std::atan2(t.y(), t.x());
+      s.mask.data()[k] = (m.data()[k] && t.norm() > 0.5f) ? 1 : 0;
+    }
+  }
+  s.bev = warpGrid(bev, warp, std::array<float, 3>{0.f, 0.f, 0.f});
+  if (dropout) {
+    std::uniform_int_distribution<std::size_t> cell(0, s.bev.size() - 1);
+    const std::size_t n =
+        static_cast<std::size_t>(std::floor(static_cast<double>(cell(*rng)) * p.dropout_fraction));
+    for (std::size_t i = 0; i < n; ++i) s.bev.data()[cell(*rng)] = {0.f, 0.f, 0.f};
+  }
+  s.initial_field = core::OrField(g);
+  s.distance = core::Grid<float>(g, 0.f);
+  if (s.has_route) {
+    auto curve = fitCurve(s.route, {});
+    if (curve) initialFieldFromCurve(*curve, g, {}, &s.initial_field, &s.distance);
+  }
+  return s;
+}
+
+}  // namespace orfield::observe

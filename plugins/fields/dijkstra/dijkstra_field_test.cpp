@@ -1,0 +1,51 @@
+// Behaviour of the `dijkstra` field source (Di. / Di.'), loaded through the plugin host.
+#include "test_support/scenes.hpp"
+
+namespace {
+
+using orfield_test::angleDeg;
+
+TEST(DijkstraField, PointsAlongACorridorToTheTarget) {
+  orfield_test::LoadedSources loaded;
+  auto src = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "Di", "dijkstra");
+  ASSERT_TRUE(src);
+  auto obs = orfield_test::corridorScene();
+  orfield::core::OrField f;
+  ASSERT_TRUE(src->compute(obs, &f).isOk());
+  ASSERT_TRUE(f.validate().isOk());
+  for (double x = -10; x <= 8; x += 2) {
+    EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({x, 0.0})), {1.0, 0.0}), 1.0) << x;
+  }
+  // Outside the corridor the field points back in.
+  EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({0.0, 8.0})), {0.0, -1.0}), 10.0);
+  EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({0.0, -8.0})), {0.0, 1.0}), 10.0);
+}
+
+TEST(DijkstraField, TurnsLeftAtATJunctionWhenTheTargetIsLeft) {
+  orfield_test::LoadedSources loaded;
+  auto src = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "Di", "dijkstra");
+  ASSERT_TRUE(src);
+  auto obs = orfield_test::tJunctionScene();
+  orfield::core::OrField f;
+  ASSERT_TRUE(src->compute(obs, &f).isOk());
+  const Eigen::Vector2f in_cross = f.at(obs.geometry.cellOf({11.0, 6.0}));
+  EXPECT_LT(angleDeg(in_cross, {0.0, 1.0}), 1.0);
+  const Eigen::Vector2f right_arm = f.at(obs.geometry.cellOf({11.0, -6.0}));
+  EXPECT_LT(angleDeg(right_arm, {0.0, 1.0}), 1.0);  // come back across the junction
+}
+
+TEST(DijkstraField, FullObservationNeedsTheOracleFreeSpace) {
+  orfield_test::LoadedSources loaded;
+  YAML::Node params;
+  params["observation"] = "full";
+  auto src = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "Di_full", "dijkstra", params);
+  ASSERT_TRUE(src);
+  auto obs = orfield_test::corridorScene();
+  obs.full_free_space.reset();
+  orfield::core::OrField f;
+  const auto st = src->compute(obs, &f);
+  EXPECT_EQ(st.code(), orfield::core::StatusCode::kFailedPrecondition);
+  EXPECT_NE(st.message().find("full"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,12 @@
+# Unit tests of framework/src/observe (BEV, route window, curves, EDT, Dijkstra, free space) and
+# the real-KITTI run of every field source (skipped when ../shared/data is absent).
+orfield_add_test(observe_test SOURCES
+  bev_raster_test.cpp
+  route_window_test.cpp
+  curve_test.cpp
+  distance_transform_test.cpp
+  free_space_test.cpp
+  observer_test.cpp
+  training_labels_test.cpp)
+orfield_add_test(field_sources_kitti_test SOURCES field_sources_kitti_test.cpp)
+target_include_directories(field_sources_kitti_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/fields)

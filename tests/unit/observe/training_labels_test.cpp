@@ -1,0 +1,106 @@
+// Training labels: frontiers, the synthetic route, the mask, augmentation and the sample files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "orfield/observe/dataset_format.hpp"
+#include "orfield/observe/training_labels.hpp"
+
+namespace {
+
+using namespace orfield::observe;
+namespace core = orfield::core;
+
+// A crossroads in a 200 x 200 grid at 0.32 m: two 8 m wide roads; everything else is observed
+// non-free (walls), so the frontiers are the four road ends at the grid border.
+struct Crossroads {
+  core::GridGeometry g = core::GridGeometry::centred(0.32, 200, 200);
+  core::Grid<std::uint8_t> free{g, 0}, blind{g, 0};
+  BevGrid bev{g, {0.f, 0.f, 0.f}};
+  Crossroads() {
+    for (int r = 0; r < g.rows; ++r) {
+      for (int c = 0; c < g.cols; ++c) {
+        const Eigen::Vector2d p = g.centreOf({r, c});
+        // Centred on a cell (0.16 m off the ego corner): an odd width with one ridge cell.
+        free.at(r, c) = (std::abs(p.x() - 0.16) <= 4.0 || std::abs(p.y() - 0.16) <= 4.0) ? 1 : 0;
+        bev.at(r, c) = {0.2f, free.at(r, c) ? 0.3f : 0.8f, 0.5f};
+      }
+    }
+  }
+};
+
+TEST(TrainingLabels, FindsTheFourRoadEndsAsFrontiers) {
+  Crossroads x;
+  int n = 0;
+  (void)frontierClusters(x.free, x.blind, {}, &n);
+  EXPECT_EQ(n, 4);
+}
+
+TEST(TrainingLabels, SampleHasALongRouteAndAMaskThatSkipsRidgesAndTargets) {
+  Crossroads x;
+  TrainingLabelParams p;
+  p.p_augment = 0.0;
+  p.shift_m = 0.0;
+  std::mt19937_64 rng(11);
+  auto s = makeTrainingSample(x.bev, x.free, x.blind, p, &rng);
+  ASSERT_TRUE(s.hasValue()) << s.status().message();
+  ASSERT_TRUE(s->has_route);
+  EXPECT_GT(s->route.lengthM(), 32.0);
+  // The medial ridge of a road (its centre line) has no EDT gradient: unsupervised.
+  const auto& g = x.g;
+  EXPECT_EQ(s->mask.at(g.cellOf({20.0, 0.16})), 0);
+  EXPECT_EQ(s->mask.at(g.cellOf({20.0, 2.0})), 1);
+  std::size_t supervised = 0;
+  for (auto v : s->mask.values()) supervised += v;
+  EXPECT_GT(supervised, g.cellCount() / 2);
+  // Every supervised free cell's target points along the road (x or y axis).
+  for (double t : {10.0, 20.0}) {
+    const float a = s->target_angle.at(g.cellOf({t, 2.0}));
+    EXPECT_NEAR(std::abs(std::sin(2 * a)), 0.0, 0.1) << a;
+  }
+}
+
+TEST(TrainingLabels, AugmentationWarpsInverselyWithoutHoles) {
+  Crossroads x;
+  TrainingLabelParams p;
+  p.p_augment = 1.0;
+  p.p_rotate = 1.0;
+  p.p_dropout = 0.0;
+  std::mt19937_64 rng(3);
+  auto s = makeTrainingSample(x.bev, x.free, x.blind, p, &rng);
+  ASSERT_TRUE(s.hasValue());
+  // Inverse warping leaves no empty cells inside the circle the rotation keeps in view.
+  const auto& g = x.g;
+  int holes = 0;
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      if (g.centreOf({r, c}).norm() < 30.0 && s->bev.at(r, c)[2] == 0.f) ++holes;
+    }
+  }
+  EXPECT_EQ(holes, 0);
+}
+
+TEST(DatasetFormat, WritesAndReadsASampleBack) {
+  Crossroads x;
+  std::mt19937_64 rng(5);
+  auto s = makeTrainingSample(x.bev, x.free, x.blind, {}, &rng);
+  ASSERT_TRUE(s.hasValue());
+  const SampleTensors t = toTensors(*s);
+  const auto dir = std::filesystem::temp_directory_path() / "orfield_dataset_format_test";
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(writeSample(dir, "sample_000000", t).isOk());
+  auto back = readSample(dir / "sample_000000.json");
+  ASSERT_TRUE(back.hasValue()) << back.status().message();
+  EXPECT_EQ(back->rows, 200);
+  EXPECT_EQ(back->input, t.input);
+  EXPECT_EQ(back->target_angle, t.target_angle);
+  EXPECT_EQ(back->mask, t.mask);
+  // A truncated data file is an error naming it.
+  std::filesystem::resize_file(dir / "sample_000000.bin", 100);
+  auto bad = readSample(dir / "sample_000000.json");
+  ASSERT_FALSE(bad.hasValue());
+  EXPECT_NE(bad.status().message().find("sample_000000.bin"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
