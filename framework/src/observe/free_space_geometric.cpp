@@ -39,6 +39,9 @@ core::Status GeometricFreeSpaceParams::validate() const {
     return bad("close_radius_cells", close_radius_cells, "within [0, 50]");
   }
   if (ego_pad_radius_cells < 0) return bad("ego_pad_radius_cells", ego_pad_radius_cells, ">= 0");
+  if (fill_radius_cells < 0 || fill_radius_cells > 100) {
+    return bad("fill_radius_cells", fill_radius_cells, "within [0, 100]");
+  }
   return core::Status::ok();
 }
 
@@ -171,6 +174,22 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
     const core::Grid<float> d_out = maskDistance(dilated);
     for (std::size_t k = 0; k < n; ++k) {
       if (!obstacle.data()[k] && dilated.data()[k] && d_out.data()[k] > rad) free.data()[k] = 1;
+    }
+  }
+  // Unobserved cells (scan-line gaps, far range) take the class of the nearest observed cell
+  // within fill_radius_cells, like the label padding does for unlabelled cells.
+  if (p.fill_radius_cells > 0) {
+    Mask unobserved(g, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+      unobserved.data()[k] = (ground.data()[k] || obstacle.data()[k]) ? 0 : 1;
+    }
+    core::Grid<std::int32_t> nearest;
+    const core::Grid<float> d = maskDistance(unobserved, &nearest);
+    const float rad = static_cast<float>(p.fill_radius_cells) + 0.01f;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int32_t q = nearest.data()[k];
+      if (unobserved.data()[k] && q >= 0 && d.data()[k] <= rad && ground.data()[q])
+        free.data()[k] = 1;
     }
   }
   const core::CellIndex ego = g.egoCell();

@@ -45,6 +45,8 @@ struct ORFIELD_API GeometricFreeSpaceParams {
   double max_step_m = 0.12;         // ground-height step between neighbouring cells (curbs)
   double max_slope_deg = 15.0;      // ground slope allowed between neighbouring cells
   int close_radius_cells = 2;       // fills the ring gaps between scan lines
+  int fill_radius_cells = 10;       // unobserved cells take the nearest observed class within
+                                    // this (as the label padding's 10 cells)
   int ego_pad_radius_cells = 40;    // unobserved, non-obstacle cells this close are free (the
                                     // lowest beam meets the ground about 5 m out)
   bool connected_to_ego = true;
