@@ -218,7 +218,7 @@ core::PointCloud LidarSimulator::scan(const core::Pose3& sensor_pose, std::uint6
     const Eigen::Vector3f p = d_sensor * r;
     const float refl = im.reflectance[rh.hit.primID];
     float inten =
-        refl * (0.35f + 0.65f * cos_inc) * std::exp(-r / 150.f) + 0.03f * (u01(rng) - 0.5f);
+        refl * (0.75f + 0.25f * cos_inc) * std::exp(-r / 200.f) + 0.06f * (u01(rng) - 0.5f);
     inten = std::clamp(inten, 0.f, 1.f);
     cloud.points.push_back({p.x(), p.y(), p.z(), inten});
     cloud.labels.push_back(im.labels[rh.hit.primID]);

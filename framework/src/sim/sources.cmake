@@ -4,6 +4,11 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/lidar.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ego.cpp
   ${CMAKE_CURRENT_LIST_DIR}/osm_noise.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sim_config.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/recorder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/town_picture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scan_stats.cpp
 )
 find_package(embree 3 REQUIRED)
-target_link_libraries(orfield_framework PRIVATE embree)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+target_link_libraries(orfield_framework PRIVATE embree opencv_core opencv_imgproc opencv_imgcodecs)

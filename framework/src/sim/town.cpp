@@ -338,8 +338,10 @@ core::Expected<Town> buildTown(const TownParams& params, std::uint64_t seed) {
     junction_radius[r.from] = std::max(junction_radius[r.from], hw + 1.5);
     junction_radius[r.to] = std::max(junction_radius[r.to], hw + 1.5);
   }
-  for (std::size_t k = static_cast<std::size_t>(n * n); k < town.junctions.size(); ++k) {
-    junction_radius[k] = 9.0;  // turning circle at the dead end
+  std::vector<int> road_degree(town.junctions.size(), 0);
+  for (const auto& r : town.roads) ++road_degree[r.from], ++road_degree[r.to];
+  for (std::size_t k = 0; k < town.junctions.size(); ++k) {
+    if (road_degree[k] == 1) junction_radius[k] = 9.0;  // turning circle at a dead end
   }
   for (const auto& r : town.roads) {
     const double hw = r.halfWidth(params.lane_width_m);
@@ -399,13 +401,13 @@ core::Expected<Town> buildTown(const TownParams& params, std::uint64_t seed) {
       m.triangles.emplace_back(v00, v00 + vw + 1, v00 + vw);
       const auto l = town.ground_label[static_cast<std::size_t>(r) * town.raster_w + c];
       float refl = 0.25f;
-      if (l == label::kRoad) refl = 0.18f;
-      if (l == label::kParking) refl = 0.22f;
-      if (l == label::kSidewalk) refl = 0.32f;
+      if (l == label::kRoad) refl = 0.36f;
+      if (l == label::kParking) refl = 0.38f;
+      if (l == label::kSidewalk) refl = 0.42f;
       if (l == label::kTerrain) {
         const double x = c * cell, y = r * cell;
         const double g = 0.5 + 0.5 * std::sin(x / 23.0 + gphase) * std::sin(y / 31.0 - gphase);
-        refl = g < params.grass_fraction ? 0.45f : 0.3f;
+        refl = g < params.grass_fraction ? 0.3f : 0.45f;
       }
       for (int t = 0; t < 2; ++t) {
         m.labels.push_back(l);
