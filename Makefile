@@ -3,9 +3,14 @@
 # packages first (scripts/install-deps.sh is idempotent and does nothing when all are present).
 
 PRESET ?= release
-PREFIX ?= /usr/local
+PREFIX ?=
 JOBS   ?= $(shell nproc)
 BUILD  := build
+
+# ccache: rewrite absolute paths under the checkout, so another clone of the same commit (a CI
+# run, a second worktree) reuses this one's objects.
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := 1
 
 .PHONY: all deps configure build test demo bench install format clean
 
@@ -15,7 +20,7 @@ deps:
 	@bash scripts/install-deps.sh
 
 configure: deps
-	@cmake --preset $(PRESET) -DCMAKE_INSTALL_PREFIX=$(PREFIX)
+	@cmake --preset $(PRESET) $(if $(PREFIX),-DCMAKE_INSTALL_PREFIX=$(PREFIX))
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
@@ -30,7 +35,7 @@ bench: build
 	@bash scripts/bench.sh $(BUILD)
 
 install: build
-	@cmake --install $(BUILD) --prefix $(PREFIX)
+	@cmake --install $(BUILD) $(if $(PREFIX),--prefix $(PREFIX))
 
 format:
 	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -13,7 +13,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
   config->require_subcommand(1);
   auto file = std::make_shared<std::string>();
 
-  auto* validate = config->add_subcommand("validate", "Check a config; exit 1 with every problem listed");
+  auto* validate =
+      config->add_subcommand("validate", "Check a config; exit 1 with every problem listed");
   validate->add_option("FILE", *file, "Experiment YAML")->required();
   validate->footer(
       "Examples:\n"
@@ -29,8 +30,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
     }
     std::cout << *file << ": OK (" << experiment->fields.size() << " field source(s), "
               << experiment->planners.size() << " planner(s), " << experiment->ablation.size()
-              << " ablation pair(s)" << (experiment->driver ? ", driver " + experiment->driver->type : "")
-              << ")\n";
+              << " ablation pair(s)"
+              << (experiment->driver ? ", driver " + experiment->driver->type : "") << ")\n";
   });
 
   auto* print = config->add_subcommand("print", "Print the effective config (defaults merged)");

@@ -36,16 +36,19 @@ std::string yamlInline(const YAML::Node& node) {
 void printParams(const config::ParamSchema& schema, const std::string& prefix) {
   for (const config::ParamSpec& p : schema.params) {
     std::string type = config::paramTypeName(p.type);
-    if (p.type == config::ParamType::kList) type += "<" + std::string(config::paramTypeName(p.item_type)) + ">";
+    if (p.type == config::ParamType::kList)
+      type += "<" + std::string(config::paramTypeName(p.item_type)) + ">";
     std::cout << "  " << std::left << std::setw(28) << (prefix + p.name) << std::setw(14) << type
-              << std::setw(18) << (p.required ? std::string("(required)") : yamlInline(p.default_value))
+              << std::setw(18)
+              << (p.required ? std::string("(required)") : yamlInline(p.default_value))
               << std::setw(20) << rangeOf(p) << p.description << "\n";
     if (p.nested) printParams(*p.nested, prefix + p.name + ".");
   }
 }
 
 void setup(CLI::App& app, GlobalOptions& options) {
-  auto* plugins = app.add_subcommand("plugins", "List the plugins found, or show one plugin's schema");
+  auto* plugins =
+      app.add_subcommand("plugins", "List the plugins found, or show one plugin's schema");
   plugins->require_subcommand(1);
 
   auto* list = plugins->add_subcommand("list", "List every plugin found on the search path");
@@ -60,7 +63,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
     auto host = makeHost(options, makeCliLogger(options));
     (void)host->scan();
     std::cout << std::left << std::setw(14) << "KIND" << std::setw(18) << "TYPE" << std::setw(9)
-              << "VERSION" << "LIBRARY\n";
+              << "VERSION"
+              << "LIBRARY\n";
     for (const auto& info : host->plugins()) {
       std::cout << std::setw(14) << plugin::pluginKindName(info.kind) << std::setw(18) << info.type
                 << std::setw(9) << info.framework_version << info.library.string() << "\n"
@@ -75,7 +79,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
     std::cout << "\n";
   });
 
-  auto* info = plugins->add_subcommand("info", "Show a plugin's manifest, parameter schema and defaults");
+  auto* info =
+      plugins->add_subcommand("info", "Show a plugin's manifest, parameter schema and defaults");
   auto type = std::make_shared<std::string>();
   info->add_option("TYPE", *type, "Plugin type, as in `plugins list`")->required();
   info->footer(

@@ -2,8 +2,8 @@
 // ORFIELD_CLI_COMMAND, so adding a subcommand touches no other file.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <spdlog/logger.h>
+#include <CLI/CLI.hpp>
 
 #include <functional>
 #include <memory>

@@ -6,9 +6,10 @@
 #include "orfield/version.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"orfield: OSM-guided local planning with learned orientation fields.\n"
-               "Plugins (field sources, planners, drivers) are loaded from shared libraries and "
-               "combined by YAML experiment configs."};
+  CLI::App app{
+      "orfield: OSM-guided local planning with learned orientation fields.\n"
+      "Plugins (field sources, planners, drivers) are loaded from shared libraries and "
+      "combined by YAML experiment configs."};
   app.footer(
       "Examples:\n"
       "  orfield --version\n"
@@ -18,8 +19,8 @@ int main(int argc, char** argv) {
       "  orfield run configs/examples/template.yaml --out runs\n"
       "Docs: docs/config.md, docs/writing-a-plugin.md, docs/architecture.md");
   app.set_version_flag("--version", std::string("orfield ") + ORFIELD_VERSION_STRING +
-                                        " (plugin ABI " + std::to_string(ORFIELD_ABI_MAJOR) +
-                                        "." + std::to_string(ORFIELD_ABI_MINOR) + ")");
+                                        " (plugin ABI " + std::to_string(ORFIELD_ABI_MAJOR) + "." +
+                                        std::to_string(ORFIELD_ABI_MINOR) + ")");
   app.require_subcommand(1);
 
   orfield::cli::GlobalOptions options;

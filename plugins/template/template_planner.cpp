@@ -16,8 +16,11 @@ struct Params {
   double step_m = 0.5;
 
   Status validate() const {
-    if (!(length_m > 0.0)) return orfield::core::invalidArgument("length_m = " + std::to_string(length_m) + " must be > 0");
-    if (!(step_m > 0.0)) return orfield::core::invalidArgument("step_m = " + std::to_string(step_m) + " must be > 0");
+    if (!(length_m > 0.0))
+      return orfield::core::invalidArgument("length_m = " + std::to_string(length_m) +
+                                            " must be > 0");
+    if (!(step_m > 0.0))
+      return orfield::core::invalidArgument("step_m = " + std::to_string(step_m) + " must be > 0");
     return Status::ok();
   }
 };

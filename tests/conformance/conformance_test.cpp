@@ -40,10 +40,12 @@ TEST_P(PluginConformance, ManifestIsComplete) {
   EXPECT_EQ(p.abi_minor, static_cast<std::uint32_t>(ORFIELD_ABI_MINOR));
   EXPECT_EQ(p.library.filename().string(), "orfield_plugin_" + p.type + ".so");
   const auto fp = plugin::parseFingerprint(p.fingerprint);
-  for (const char* key : {"compiler", "cxx11_abi", "eigen", "eigen_max_align_bytes", "boost", "build"}) {
+  for (const char* key :
+       {"compiler", "cxx11_abi", "eigen", "eigen_max_align_bytes", "boost", "build"}) {
     EXPECT_TRUE(fp.count(key)) << "fingerprint lacks " << key << ": " << p.fingerprint;
   }
-  EXPECT_TRUE(plugin::compareFingerprints(plugin::hostBuildFingerprint(), p.fingerprint).conflicts.empty());
+  EXPECT_TRUE(
+      plugin::compareFingerprints(plugin::hostBuildFingerprint(), p.fingerprint).conflicts.empty());
   ASSERT_TRUE(p.schema);
 }
 
@@ -54,7 +56,8 @@ TEST_P(PluginConformance, DefaultsPassTheirOwnSchema) {
   for (const auto& issue : issues) ADD_FAILURE() << issue.toString();
   for (const config::ParamSpec& spec : p.schema->params) {
     EXPECT_FALSE(spec.description.empty()) << spec.name;
-    EXPECT_TRUE(spec.required || spec.default_value || spec.type == config::ParamType::kMap)
+    EXPECT_TRUE(spec.required || !spec.default_value.IsNull() ||
+                spec.type == config::ParamType::kMap)
         << spec.name << " has neither a default nor required: true";
   }
 }
@@ -64,14 +67,15 @@ TEST_P(PluginConformance, UnknownKeyInAnExperimentIsRejectedWithItsPath) {
   const std::string section = p.kind == PluginKind::kFieldSource ? "fields"
                               : p.kind == PluginKind::kPlanner   ? "planners"
                                                                  : "driver";
-  const std::string path = ::testing::TempDir() + "conformance_" + p.type + "_" +
-                           std::to_string(::getpid()) + ".yaml";
+  const std::string path =
+      ::testing::TempDir() + "conformance_" + p.type + "_" + std::to_string(::getpid()) + ".yaml";
   {
     std::ofstream out(path);
     if (p.kind == PluginKind::kDriver) {
       out << "driver:\n  plugin: " << p.type << "\n  definitely_not_a_parameter: 1\n";
     } else {
-      out << section << ":\n  X:\n    plugin: " << p.type << "\n    definitely_not_a_parameter: 1\n";
+      out << section << ":\n  X:\n    plugin: " << p.type
+          << "\n    definitely_not_a_parameter: 1\n";
     }
   }
   plugin::PluginHost h(nullptr);
@@ -79,10 +83,11 @@ TEST_P(PluginConformance, UnknownKeyInAnExperimentIsRejectedWithItsPath) {
   auto experiment = config::loadExperiment(path, h);
   ASSERT_FALSE(experiment.hasValue());
   const std::string key = p.kind == PluginKind::kDriver ? "driver.definitely_not_a_parameter"
-                                                         : section + ".X.definitely_not_a_parameter";
+                                                        : section + ".X.definitely_not_a_parameter";
   EXPECT_NE(experiment.status().message().find(key + ": unknown key"), std::string::npos)
       << experiment.status().message();
-  EXPECT_NE(experiment.status().message().find(path + ":4:"), std::string::npos)
+  const std::string line = p.kind == PluginKind::kDriver ? ":3:" : ":4:";
+  EXPECT_NE(experiment.status().message().find(path + line), std::string::npos)
       << "the message must give file:line: " << experiment.status().message();
 }
 
@@ -95,9 +100,15 @@ TEST_P(PluginConformance, HundredCreateDestroyCyclesLeakNothing) {
     const plugin::PluginContext ctx = defaultContext(type);
     core::Status status;
     switch (p.kind) {
-      case PluginKind::kFieldSource: status = host().createFieldSource(type, ctx).status(); break;
-      case PluginKind::kPlanner: status = host().createPlanner(type, ctx).status(); break;
-      case PluginKind::kDriver: status = host().createDriver(type, ctx).status(); break;
+      case PluginKind::kFieldSource:
+        status = host().createFieldSource(type, ctx).status();
+        break;
+      case PluginKind::kPlanner:
+        status = host().createPlanner(type, ctx).status();
+        break;
+      case PluginKind::kDriver:
+        status = host().createDriver(type, ctx).status();
+        break;
     }
     return status;
   };
@@ -119,7 +130,8 @@ TEST_P(PluginConformance, HundredCreateDestroyCyclesLeakNothing) {
 
 TEST_P(PluginConformance, CallsOnADefaultInstanceReturnAStatus) {
   const std::string type = GetParam();
-  if (hasRequiredParams(type)) GTEST_SKIP() << type << " needs required parameters to be configured";
+  if (hasRequiredParams(type))
+    GTEST_SKIP() << type << " needs required parameters to be configured";
   const plugin::PluginInfo& p = info(type);
   const core::Observation obs = straightRoadObservation();
   switch (p.kind) {

@@ -29,7 +29,8 @@ std::vector<std::string> builtPluginTypes(plugin::PluginKind kind) {
 
 plugin::PluginHost& host() {
   static plugin::PluginHost* h = [] {
-    auto* created = new plugin::PluginHost(orfield::log::makeLogger("conformance", spdlog::level::warn));
+    auto* created =
+        new plugin::PluginHost(orfield::log::makeLogger("conformance", spdlog::level::warn));
     created->setSearchPaths({ORFIELD_PLUGIN_BUILD_DIR});
     (void)created->scan();
     return created;

@@ -1,1 +1,22 @@
-# integration
+# End-to-end checks of the installed-looking build tree: the CLI as a user runs it.
+set(_cli "$<TARGET_FILE:orfield_cli>")
+add_test(NAME cli.plugins_list_shows_template_with_library_path
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" plugins_list "${_cli}")
+add_test(NAME cli.plugins_info_prints_schema_and_defaults
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" plugins_info "${_cli}")
+add_test(NAME cli.config_validate_rejects_misspelled_key_with_its_path
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" validate_misspelled "${_cli}")
+add_test(NAME cli.shipped_configs_validate
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" shipped_configs "${_cli}")
+add_test(NAME cli.run_writes_a_run_folder
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" run "${_cli}")
+add_test(NAME cli.help_shows_worked_examples
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" help "${_cli}")
+add_test(NAME build.no_march_native_in_compile_commands
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" no_march_native
+                 "${PROJECT_BINARY_DIR}/compile_commands.json")
+set_tests_properties(
+  cli.plugins_list_shows_template_with_library_path cli.plugins_info_prints_schema_and_defaults
+  cli.config_validate_rejects_misspelled_key_with_its_path cli.shipped_configs_validate
+  cli.run_writes_a_run_folder cli.help_shows_worked_examples build.no_march_native_in_compile_commands
+  PROPERTIES WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

@@ -29,7 +29,7 @@ const PluginSpec* Experiment::findPlanner(const std::string& id) const {
 
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"name",   "description", "seed",    "plugin_paths",
+const std::vector<std::string> kTopLevelKeys = {"name",   "description", "seed",     "plugin_paths",
                                                 "driver", "fields",      "planners", "ablation"};
 
 class Loader {
@@ -92,8 +92,9 @@ class Loader {
         if (v < 0) throw YAML::Exception(seed.Mark(), "negative");
         exp_.seed = static_cast<std::uint64_t>(v);
       } catch (const YAML::Exception&) {
-        issue(seed, "seed", "expected a non-negative integer, got '" +
-                                (seed.IsScalar() ? seed.Scalar() : std::string("non-scalar")) + "'");
+        issue(seed, "seed",
+              "expected a non-negative integer, got '" +
+                  (seed.IsScalar() ? seed.Scalar() : std::string("non-scalar")) + "'");
       }
     }
   }
@@ -183,7 +184,8 @@ class Loader {
   void readAblation(const YAML::Node& node) {
     auto all = [&] {
       for (const PluginSpec& field : exp_.fields) {
-        for (const PluginSpec& planner : exp_.planners) exp_.ablation.emplace_back(field.id, planner.id);
+        for (const PluginSpec& planner : exp_.planners)
+          exp_.ablation.emplace_back(field.id, planner.id);
       }
     };
     if (!node || (node.IsScalar() && node.Scalar() == "all")) {

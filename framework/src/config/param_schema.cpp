@@ -12,12 +12,18 @@ using core::Status;
 
 const char* paramTypeName(ParamType type) {
   switch (type) {
-    case ParamType::kBool: return "bool";
-    case ParamType::kInt: return "int";
-    case ParamType::kDouble: return "double";
-    case ParamType::kString: return "string";
-    case ParamType::kList: return "list";
-    case ParamType::kMap: return "map";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kDouble:
+      return "double";
+    case ParamType::kString:
+      return "string";
+    case ParamType::kList:
+      return "list";
+    case ParamType::kMap:
+      return "map";
   }
   return "?";
 }
@@ -63,7 +69,8 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
   auto bad = [&](const std::string& what) {
     return core::invalidArgument(origin + ": " + path + ": " + what);
   };
-  if (!node.IsMap()) return bad("each parameter must be a map with at least 'type' and 'description'");
+  if (!node.IsMap())
+    return bad("each parameter must be a map with at least 'type' and 'description'");
   ParamSpec spec;
   spec.name = name;
   for (const auto& kv : node) {
@@ -78,7 +85,9 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
   }
   if (!node["type"]) return bad("missing 'type'");
   const auto type = parseType(node["type"].as<std::string>());
-  if (!type) return bad("type '" + node["type"].as<std::string>() + "' is not one of bool, int, double, string, list, map");
+  if (!type)
+    return bad("type '" + node["type"].as<std::string>() +
+               "' is not one of bool, int, double, string, list, map");
   spec.type = *type;
   if (!node["description"] || node["description"].as<std::string>().empty()) {
     return bad("missing 'description' (say what it is and its unit)");
@@ -145,8 +154,12 @@ void checkScalar(const ParamSpec& spec, ParamType type, const YAML::Node& value,
   std::optional<double> number;
   try {
     switch (type) {
-      case ParamType::kBool: (void)value.as<bool>(); break;
-      case ParamType::kInt: number = static_cast<double>(value.as<long long>()); break;
+      case ParamType::kBool:
+        (void)value.as<bool>();
+        break;
+      case ParamType::kInt:
+        number = static_cast<double>(value.as<long long>());
+        break;
       case ParamType::kDouble:
         number = value.as<double>();
         if (!std::isfinite(*number)) {
@@ -154,8 +167,10 @@ void checkScalar(const ParamSpec& spec, ParamType type, const YAML::Node& value,
           return;
         }
         break;
-      case ParamType::kString: break;
-      default: break;
+      case ParamType::kString:
+        break;
+      default:
+        break;
     }
   } catch (const YAML::Exception&) {
     add(std::string("expected ") + paramTypeName(type) + ", got " + scalarText(value));
@@ -221,7 +236,8 @@ YAML::Node ParamSchema::defaults() const {
   return out;
 }
 
-std::vector<ValidationIssue> ParamSchema::validate(const YAML::Node& values, const std::string& file,
+std::vector<ValidationIssue> ParamSchema::validate(const YAML::Node& values,
+                                                   const std::string& file,
                                                    const std::string& key_path,
                                                    bool check_required) const {
   std::vector<ValidationIssue> issues;
@@ -229,8 +245,8 @@ std::vector<ValidationIssue> ParamSchema::validate(const YAML::Node& values, con
     return key_path.empty() ? name : key_path + "." + name;
   };
   if (values && !values.IsNull() && !values.IsMap()) {
-    issues.push_back({locationOf(values, file), key_path, "expected a map of parameters, got " +
-                                                              scalarText(values)});
+    issues.push_back({locationOf(values, file), key_path,
+                      "expected a map of parameters, got " + scalarText(values)});
     return issues;
   }
   if (values && values.IsMap()) {
@@ -259,9 +275,9 @@ std::vector<ValidationIssue> ParamSchema::validate(const YAML::Node& values, con
       switch (spec->type) {
         case ParamType::kList:
           if (!value.IsSequence()) {
-            issues.push_back({vwhere, path, std::string("expected a list of ") +
-                                                paramTypeName(spec->item_type) + ", got " +
-                                                scalarText(value)});
+            issues.push_back({vwhere, path,
+                              std::string("expected a list of ") + paramTypeName(spec->item_type) +
+                                  ", got " + scalarText(value)});
             break;
           }
           for (std::size_t i = 0; i < value.size(); ++i) {
@@ -277,7 +293,9 @@ std::vector<ValidationIssue> ParamSchema::validate(const YAML::Node& values, con
             issues.insert(issues.end(), nested.begin(), nested.end());
           }
           break;
-        default: checkScalar(*spec, spec->type, value, vwhere, path, issues); break;
+        default:
+          checkScalar(*spec, spec->type, value, vwhere, path, issues);
+          break;
       }
     }
   }

@@ -23,7 +23,8 @@ Path resampleByArcLength(const Path& path, double step_m) {
     }
     carried = seg - (s - step_m);
   }
-  if ((out.points.back() - path.points.back()).norm() > 1e-9) out.points.push_back(path.points.back());
+  if ((out.points.back() - path.points.back()).norm() > 1e-9)
+    out.points.push_back(path.points.back());
   return out;
 }
 

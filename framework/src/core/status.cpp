@@ -4,18 +4,30 @@ namespace orfield::core {
 
 std::string_view statusCodeName(StatusCode code) {
   switch (code) {
-    case StatusCode::kOk: return "OK";
-    case StatusCode::kInvalidArgument: return "InvalidArgument";
-    case StatusCode::kNotFound: return "NotFound";
-    case StatusCode::kParseError: return "ParseError";
-    case StatusCode::kIoError: return "IoError";
-    case StatusCode::kFailedPrecondition: return "FailedPrecondition";
-    case StatusCode::kAbiMismatch: return "AbiMismatch";
-    case StatusCode::kOutOfRange: return "OutOfRange";
-    case StatusCode::kEndOfData: return "EndOfData";
-    case StatusCode::kTimeout: return "Timeout";
-    case StatusCode::kUnimplemented: return "Unimplemented";
-    case StatusCode::kInternal: return "Internal";
+    case StatusCode::kOk:
+      return "OK";
+    case StatusCode::kInvalidArgument:
+      return "InvalidArgument";
+    case StatusCode::kNotFound:
+      return "NotFound";
+    case StatusCode::kParseError:
+      return "ParseError";
+    case StatusCode::kIoError:
+      return "IoError";
+    case StatusCode::kFailedPrecondition:
+      return "FailedPrecondition";
+    case StatusCode::kAbiMismatch:
+      return "AbiMismatch";
+    case StatusCode::kOutOfRange:
+      return "OutOfRange";
+    case StatusCode::kEndOfData:
+      return "EndOfData";
+    case StatusCode::kTimeout:
+      return "Timeout";
+    case StatusCode::kUnimplemented:
+      return "Unimplemented";
+    case StatusCode::kInternal:
+      return "Internal";
   }
   return "Unknown";
 }

@@ -11,7 +11,9 @@ namespace orfield::io {
 core::Status writeFileAtomic(const std::filesystem::path& file, std::string_view content) {
   std::error_code ec;
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
-  if (ec) return core::ioError("cannot create directory " + file.parent_path().string() + ": " + ec.message());
+  if (ec)
+    return core::ioError("cannot create directory " + file.parent_path().string() + ": " +
+                         ec.message());
   std::filesystem::path tmp = file;
   tmp += ".tmp." + std::to_string(::getpid());
   {
@@ -27,7 +29,8 @@ core::Status writeFileAtomic(const std::filesystem::path& file, std::string_view
   std::filesystem::rename(tmp, file, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    return core::ioError("cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
+    return core::ioError("cannot rename " + tmp.string() + " to " + file.string() + ": " +
+                         ec.message());
   }
   return core::Status::ok();
 }

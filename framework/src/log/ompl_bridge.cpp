@@ -22,10 +22,17 @@ class SpdlogOutputHandler : public ompl::msg::OutputHandler {
       case ompl::msg::LOG_DEBUG:
         logger_->debug("[ompl] {} ({}:{})", text, filename, line);
         break;
-      case ompl::msg::LOG_INFO: logger_->info("[ompl] {}", text); break;
-      case ompl::msg::LOG_WARN: logger_->warn("[ompl] {}", text); break;
-      case ompl::msg::LOG_ERROR: logger_->error("[ompl] {}", text); break;
-      case ompl::msg::LOG_NONE: break;
+      case ompl::msg::LOG_INFO:
+        logger_->info("[ompl] {}", text);
+        break;
+      case ompl::msg::LOG_WARN:
+        logger_->warn("[ompl] {}", text);
+        break;
+      case ompl::msg::LOG_ERROR:
+        logger_->error("[ompl] {}", text);
+        break;
+      case ompl::msg::LOG_NONE:
+        break;
     }
   }
 

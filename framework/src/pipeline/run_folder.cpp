@@ -26,7 +26,9 @@ core::Expected<fs::path> createRunFolder(const fs::path& base, const std::string
   fs::remove(tmp, ec);
   fs::create_directory_symlink(dir.filename(), tmp, ec);
   if (!ec) fs::rename(tmp, latest, ec);  // atomic replace of the link
-  if (ec) return core::ioError("cannot point " + latest.string() + " at " + dir.string() + ": " + ec.message());
+  if (ec)
+    return core::ioError("cannot point " + latest.string() + " at " + dir.string() + ": " +
+                         ec.message());
   return dir;
 }
 

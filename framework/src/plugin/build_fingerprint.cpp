@@ -41,10 +41,12 @@ FingerprintComparison compareFingerprints(const std::string& host, const std::st
   };
   for (const char* key : {"compiler", "cxx11_abi", "eigen", "eigen_max_align_bytes", "boost"}) {
     const std::string hv = value(h, key), pv = value(p, key);
-    const bool same = std::string(key) == "compiler" ? compilerMajor(hv) == compilerMajor(pv)
-                                                     : hv == pv;
-    if (!same) result.conflicts.push_back(std::string(key) + ": host " + hv + ", plugin " + pv);
-    else if (hv != pv) result.warnings.push_back(std::string(key) + ": host " + hv + ", plugin " + pv);
+    const bool same =
+        std::string(key) == "compiler" ? compilerMajor(hv) == compilerMajor(pv) : hv == pv;
+    if (!same)
+      result.conflicts.push_back(std::string(key) + ": host " + hv + ", plugin " + pv);
+    else if (hv != pv)
+      result.warnings.push_back(std::string(key) + ": host " + hv + ", plugin " + pv);
   }
   if (value(h, "build") != value(p, "build")) {
     result.warnings.push_back("build: host " + value(h, "build") + ", plugin " + value(p, "build"));

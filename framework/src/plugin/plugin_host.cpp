@@ -56,10 +56,21 @@ PluginHost::PluginHost(std::shared_ptr<spdlog::logger> logger)
 
 PluginHost::~PluginHost() = default;
 
+namespace {
+
+// One spelling per directory: "a/b/", "a/./b" and "a/b" are the same search path entry.
+fs::path normalDir(const fs::path& p) {
+  fs::path n = p.lexically_normal();
+  if (!n.has_filename() && n.has_parent_path() && n != n.root_path()) n = n.parent_path();
+  return n;
+}
+
+}  // namespace
+
 std::vector<fs::path> PluginHost::defaultSearchPaths() {
   std::vector<fs::path> paths;
   auto add = [&paths](const fs::path& p) {
-    const fs::path normal = p.lexically_normal();
+    const fs::path normal = normalDir(p);
     if (std::find(paths.begin(), paths.end(), normal) == paths.end()) paths.push_back(normal);
   };
   try {
@@ -79,10 +90,13 @@ std::vector<fs::path> PluginHost::defaultSearchPaths() {
   return paths;
 }
 
-void PluginHost::setSearchPaths(std::vector<fs::path> paths) { search_paths_ = std::move(paths); }
+void PluginHost::setSearchPaths(std::vector<fs::path> paths) {
+  search_paths_.clear();
+  for (const fs::path& p : paths) addSearchPath(p);
+}
 
 void PluginHost::addSearchPath(const fs::path& path) {
-  const fs::path normal = path.lexically_normal();
+  const fs::path normal = normalDir(path);
   if (std::find(search_paths_.begin(), search_paths_.end(), normal) == search_paths_.end()) {
     search_paths_.push_back(normal);
   }
@@ -179,8 +193,8 @@ Expected<const PluginInfo*> PluginHost::loadLibrary(const fs::path& file) {
                     "(orfield_add_plugin() sets the right flags)");
   }
   for (const std::string& w : cmp.warnings) {
-    logger_->warn("plugin library {}: fingerprint differs in a compatible way ({})",
-                  file.string(), w);
+    logger_->warn("plugin library {}: fingerprint differs in a compatible way ({})", file.string(),
+                  w);
   }
 
   PluginInfo info;
@@ -194,9 +208,8 @@ Expected<const PluginInfo*> PluginHost::loadLibrary(const fs::path& file) {
   info.schema_yaml = orEmpty(m->schema_yaml);
   const auto kind = parsePluginKind(orEmpty(m->kind));
   if (!kind) {
-    return fail(StatusCode::kInvalidArgument,
-                std::string("manifest kind '") + orEmpty(m->kind) +
-                    "' is not one of field_source, planner, driver");
+    return fail(StatusCode::kInvalidArgument, std::string("manifest kind '") + orEmpty(m->kind) +
+                                                  "' is not one of field_source, planner, driver");
   }
   info.kind = *kind;
   if (info.type.empty()) return fail(StatusCode::kInvalidArgument, "manifest has an empty type");
@@ -210,9 +223,9 @@ Expected<const PluginInfo*> PluginHost::loadLibrary(const fs::path& file) {
 
   for (const PluginInfo& existing : plugins_) {
     if (existing.type == info.type) {
-      return fail(StatusCode::kFailedPrecondition,
-                  "type '" + info.type + "' is shadowed by " + existing.library.string() +
-                      " (earlier in the search path)");
+      return fail(StatusCode::kFailedPrecondition, "type '" + info.type + "' is shadowed by " +
+                                                       existing.library.string() +
+                                                       " (earlier in the search path)");
     }
   }
 
@@ -266,9 +279,9 @@ Expected<std::shared_ptr<Interface>> PluginHost::create(std::string_view type, P
   if (!found) return found.status();
   const PluginInfo* info = found.value();
   if (info->kind != kind) {
-    return Status(StatusCode::kInvalidArgument,
-                  "plugin '" + info->type + "' is a " + std::string(pluginKindName(info->kind)) +
-                      ", not a " + std::string(pluginKindName(kind)));
+    return Status(StatusCode::kInvalidArgument, "plugin '" + info->type + "' is a " +
+                                                    std::string(pluginKindName(info->kind)) +
+                                                    ", not a " + std::string(pluginKindName(kind)));
   }
   std::shared_ptr<Library> lib;
   for (std::size_t i = 0; i < plugins_.size(); ++i) {

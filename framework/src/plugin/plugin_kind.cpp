@@ -7,9 +7,12 @@ namespace orfield::plugin {
 
 std::string_view pluginKindName(PluginKind kind) {
   switch (kind) {
-    case PluginKind::kFieldSource: return "field_source";
-    case PluginKind::kPlanner: return "planner";
-    case PluginKind::kDriver: return "driver";
+    case PluginKind::kFieldSource:
+      return "field_source";
+    case PluginKind::kPlanner:
+      return "planner";
+    case PluginKind::kDriver:
+      return "driver";
   }
   return "unknown";
 }
@@ -23,12 +26,18 @@ std::optional<PluginKind> parsePluginKind(std::string_view name) {
 
 std::string_view planStatusName(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kExactSolution: return "exact_solution";
-    case PlanStatus::kApproximateSolution: return "approximate_solution";
-    case PlanStatus::kTimeout: return "timeout";
-    case PlanStatus::kInvalidStart: return "invalid_start";
-    case PlanStatus::kInvalidInput: return "invalid_input";
-    case PlanStatus::kNoSolution: return "no_solution";
+    case PlanStatus::kExactSolution:
+      return "exact_solution";
+    case PlanStatus::kApproximateSolution:
+      return "approximate_solution";
+    case PlanStatus::kTimeout:
+      return "timeout";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidInput:
+      return "invalid_input";
+    case PlanStatus::kNoSolution:
+      return "no_solution";
   }
   return "unknown";
 }

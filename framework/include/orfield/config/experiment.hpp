@@ -21,11 +21,11 @@
 namespace orfield::config {
 
 struct PluginSpec {
-  std::string id;          // e.g. "RRT"
-  std::string type;        // e.g. "field_rrt_star"
+  std::string id;    // e.g. "RRT"
+  std::string type;  // e.g. "field_rrt_star"
   plugin::PluginKind kind = plugin::PluginKind::kPlanner;
-  YAML::Node params;       // effective: defaults merged under the experiment, validated
-  std::string location;    // "file:line:col" of the id in the experiment
+  YAML::Node params;     // effective: defaults merged under the experiment, validated
+  std::string location;  // "file:line:col" of the id in the experiment
 };
 
 struct ORFIELD_API Experiment {

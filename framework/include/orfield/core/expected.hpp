@@ -12,7 +12,7 @@ namespace orfield::core {
 template <class T>
 class [[nodiscard]] Expected {
  public:
-  Expected(T value) : data_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Expected(T value) : data_(std::move(value)) {}        // NOLINT(google-explicit-constructor)
   Expected(Status status) : data_(std::move(status)) {  // NOLINT(google-explicit-constructor)
     assert(!std::get<Status>(data_).isOk() && "Expected built from an ok Status has no value");
   }
@@ -28,8 +28,11 @@ class [[nodiscard]] Expected {
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
 
-  // The error; Status::ok() when a value is held.
-  Status status() const { return hasValue() ? Status::ok() : std::get<Status>(data_); }
+  // The error; an ok Status when a value is held. The reference lives as long as this object.
+  const Status& status() const {
+    static const Status kOk;
+    return hasValue() ? kOk : std::get<Status>(data_);
+  }
 
  private:
   std::variant<T, Status> data_;

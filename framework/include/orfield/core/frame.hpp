@@ -20,12 +20,12 @@ struct GroundTruth {
 };
 
 struct Frame {
-  std::string sequence;                // e.g. "08"
-  std::int64_t index = 0;              // frame number inside the sequence
-  double stamp_s = 0.0;                // time [s]
-  Pose3 pose = Pose3::Identity();      // sensor pose in the map frame
-  PointCloud cloud;                    // the scan, sensor frame (may be empty: route-only replay)
-  std::shared_ptr<const Path> route;   // the whole OSM route in the map frame
+  std::string sequence;               // e.g. "08"
+  std::int64_t index = 0;             // frame number inside the sequence
+  double stamp_s = 0.0;               // time [s]
+  Pose3 pose = Pose3::Identity();     // sensor pose in the map frame
+  PointCloud cloud;                   // the scan, sensor frame (may be empty: route-only replay)
+  std::shared_ptr<const Path> route;  // the whole OSM route in the map frame
   std::optional<GroundTruth> ground_truth;
 };
 

@@ -36,7 +36,9 @@ struct ORFIELD_API GridGeometry {
   Status validate() const;
 
   std::size_t cellCount() const { return static_cast<std::size_t>(rows) * cols; }
-  bool contains(CellIndex c) const { return c.row >= 0 && c.row < rows && c.col >= 0 && c.col < cols; }
+  bool contains(CellIndex c) const {
+    return c.row >= 0 && c.row < rows && c.col >= 0 && c.col < cols;
+  }
   std::size_t linearIndex(CellIndex c) const {
     return static_cast<std::size_t>(c.row) * cols + c.col;
   }
@@ -54,9 +56,7 @@ struct ORFIELD_API GridGeometry {
     const Eigen::Vector2d rc = toCellCoords(p_m);
     return {static_cast<int>(std::floor(rc.x())), static_cast<int>(std::floor(rc.y()))};
   }
-  Eigen::Vector2d centreOf(CellIndex c) const {
-    return fromCellCoords({c.row + 0.5, c.col + 0.5});
-  }
+  Eigen::Vector2d centreOf(CellIndex c) const { return fromCellCoords({c.row + 0.5, c.col + 0.5}); }
   CellIndex egoCell() const { return cellOf(Eigen::Vector2d::Zero()); }
 
   // A direction (dx, dy) in the body frame as a (d_row, d_col) step, and back.

@@ -29,7 +29,9 @@ struct ORFIELD_API Pose2 {
     return r;
   }
 
-  Eigen::Vector2d transform(const Eigen::Vector2d& p) const { return rotation() * p + translation(); }
+  Eigen::Vector2d transform(const Eigen::Vector2d& p) const {
+    return rotation() * p + translation();
+  }
   Pose2 inverse() const;
   Pose2 operator*(const Pose2& other) const;
 };

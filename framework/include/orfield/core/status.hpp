@@ -50,7 +50,9 @@ class [[nodiscard]] ORFIELD_API Status {
   std::string message_;
 };
 
-inline Status invalidArgument(std::string m) { return {StatusCode::kInvalidArgument, std::move(m)}; }
+inline Status invalidArgument(std::string m) {
+  return {StatusCode::kInvalidArgument, std::move(m)};
+}
 inline Status notFound(std::string m) { return {StatusCode::kNotFound, std::move(m)}; }
 inline Status parseError(std::string m) { return {StatusCode::kParseError, std::move(m)}; }
 inline Status ioError(std::string m) { return {StatusCode::kIoError, std::move(m)}; }
@@ -62,8 +64,8 @@ inline Status failedPrecondition(std::string m) {
 }  // namespace orfield::core
 
 // Returns early from the enclosing function when `expr` yields a non-ok Status.
-#define ORFIELD_RETURN_IF_ERROR(expr)                   \
-  do {                                                  \
-    ::orfield::core::Status orfield_status_ = (expr);   \
+#define ORFIELD_RETURN_IF_ERROR(expr)                    \
+  do {                                                   \
+    ::orfield::core::Status orfield_status_ = (expr);    \
     if (!orfield_status_.isOk()) return orfield_status_; \
   } while (false)

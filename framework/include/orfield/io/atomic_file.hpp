@@ -10,6 +10,7 @@
 
 namespace orfield::io {
 
-ORFIELD_API core::Status writeFileAtomic(const std::filesystem::path& file, std::string_view content);
+ORFIELD_API core::Status writeFileAtomic(const std::filesystem::path& file,
+                                         std::string_view content);
 
 }  // namespace orfield::io

@@ -18,8 +18,8 @@ ORFIELD_API std::shared_ptr<spdlog::logger> makeLogger(const std::string& name,
                                                        spdlog::level::level_enum level);
 
 // A logger with `parent`'s sinks and level under another name (e.g. a plugin id).
-ORFIELD_API std::shared_ptr<spdlog::logger> childLogger(const std::shared_ptr<spdlog::logger>& parent,
-                                                        const std::string& name);
+ORFIELD_API std::shared_ptr<spdlog::logger> childLogger(
+    const std::shared_ptr<spdlog::logger>& parent, const std::string& name);
 
 // "trace", "debug", "info", "warn", "error", "off"; the error lists the accepted names.
 ORFIELD_API core::Expected<spdlog::level::level_enum> parseLevel(const std::string& name);

@@ -31,8 +31,8 @@ namespace orfield::plugin {
 #else
   fp += ";cxx11_abi=none";
 #endif
-  fp += ";eigen=" + std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
-        "." + std::to_string(EIGEN_MINOR_VERSION);
+  fp += ";eigen=" + std::to_string(EIGEN_WORLD_VERSION) + "." +
+        std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
   fp += ";eigen_max_align_bytes=" + std::to_string(EIGEN_MAX_ALIGN_BYTES);
   fp += ";boost=" + std::to_string(BOOST_VERSION / 100000) + "." +
         std::to_string(BOOST_VERSION / 100 % 1000) + "." + std::to_string(BOOST_VERSION % 100);

@@ -23,7 +23,7 @@ enum class PlanStatus {
   kApproximateSolution,  // best effort, goal not reached
   kTimeout,              // budget ran out before any solution
   kInvalidStart,
-  kInvalidInput,         // empty, NaN or mismatched field or observation
+  kInvalidInput,  // empty, NaN or mismatched field or observation
   kNoSolution,
 };
 ORFIELD_API std::string_view planStatusName(PlanStatus status);
@@ -41,9 +41,9 @@ struct PlanDebug {
   int iterations = 0;
   double time_ms = 0.0;
   double energy = std::numeric_limits<double>::quiet_NaN();  // field energy of the chosen path
-  std::vector<core::Path> tree;        // tree edges (sampling planners)
-  std::vector<core::Path> candidates;  // candidate paths (Field-Bezier)
-  std::string note;                    // e.g. "fell back to base path"
+  std::vector<core::Path> tree;                              // tree edges (sampling planners)
+  std::vector<core::Path> candidates;                        // candidate paths (Field-Bezier)
+  std::string note;                                          // e.g. "fell back to base path"
 };
 
 struct PlanResult {

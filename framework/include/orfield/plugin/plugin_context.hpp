@@ -20,12 +20,12 @@ class FieldSource;
 class Planner;
 
 struct PluginContext {
-  std::string id;                           // the experiment's id, e.g. "RRT"
-  std::string type;                         // the plugin type, e.g. "field_rrt_star"
-  YAML::Node params;                        // effective parameters (a map; never null)
-  std::shared_ptr<spdlog::logger> logger;   // never null when created by the host
-  std::filesystem::path config_dir;         // relative paths in params resolve against this
-  std::uint64_t seed = 0;                   // experiment seed, for deterministic plugins
+  std::string id;                          // the experiment's id, e.g. "RRT"
+  std::string type;                        // the plugin type, e.g. "field_rrt_star"
+  YAML::Node params;                       // effective parameters (a map; never null)
+  std::shared_ptr<spdlog::logger> logger;  // never null when created by the host
+  std::filesystem::path config_dir;        // relative paths in params resolve against this
+  std::uint64_t seed = 0;                  // experiment seed, for deterministic plugins
 
   // Other instances of the same experiment by id (wrappers such as `masked`); unset = none.
   std::function<core::Expected<std::shared_ptr<FieldSource>>(const std::string&)> field_source;

@@ -23,9 +23,9 @@
 #include "orfield/export.hpp"
 #include "orfield/plugin/driver.hpp"
 #include "orfield/plugin/field_source.hpp"
+#include "orfield/plugin/planner.hpp"
 #include "orfield/plugin/plugin_context.hpp"
 #include "orfield/plugin/plugin_kind.hpp"
-#include "orfield/plugin/planner.hpp"
 
 namespace orfield::plugin {
 

@@ -18,11 +18,11 @@ core::Status guardCall(const char* type, const char* call, Fn&& fn) noexcept {
   try {
     return std::forward<Fn>(fn)();
   } catch (const std::exception& e) {
-    return core::internalError(std::string("plugin '") + type + "' threw in " + call + "(): " +
-                               e.what());
+    return core::internalError(std::string("plugin '") + type + "' threw in " + call +
+                               "(): " + e.what());
   } catch (...) {
-    return core::internalError(std::string("plugin '") + type + "' threw a non-standard exception in " +
-                               call + "()");
+    return core::internalError(std::string("plugin '") + type +
+                               "' threw a non-standard exception in " + call + "()");
   }
 }
 

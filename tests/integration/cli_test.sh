@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# CLI checks, one case per ctest test: cli_test.sh CASE ORFIELD_BINARY
+set -uo pipefail
+case_name=$1
+cli=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+expect() {  # expect "haystack" "needle"
+  grep -qF -- "$2" <<<"$1" || { echo "$1"; fail "expected output to contain: $2"; }
+}
+
+case "$case_name" in
+  plugins_list)
+    out=$("$cli" plugins list) || fail "plugins list exited $?"
+    expect "$out" "planner"
+    expect "$out" "template"
+    expect "$out" "$(dirname "$cli")/../lib/orfield/plugins/orfield_plugin_template.so"
+    ;;
+  plugins_info)
+    out=$("$cli" plugins info template) || fail "plugins info exited $?"
+    expect "$out" "length_m"
+    expect "$out" "[0.5, 200]"
+    expect "$out" "defaults (YAML):"
+    expect "$out" "step_m: 0.5"
+    out=$("$cli" plugins info no_such_type 2>&1) && fail "unknown type must exit non-zero"
+    expect "$out" "unknown plugin type 'no_such_type'"
+    ;;
+  validate_misspelled)
+    printf 'planners:\n  Straight:\n    plugin: template\n    lenght_m: 3\n' > "$tmp/bad.yaml"
+    out=$("$cli" config validate "$tmp/bad.yaml" 2>&1) && fail "validate must exit non-zero"
+    expect "$out" "$tmp/bad.yaml:4:5: planners.Straight.lenght_m: unknown key (did you mean 'length_m'?)"
+    printf 'planners: [' > "$tmp/broken.yaml"
+    out=$("$cli" config validate "$tmp/broken.yaml" 2>&1) && fail "broken YAML must exit non-zero"
+    expect "$out" "malformed YAML"
+    ;;
+  shipped_configs)
+    n=0
+    while IFS= read -r f; do
+      "$cli" config validate "$f" || fail "$f does not validate"
+      n=$((n + 1))
+    done < <(find configs -name '*.yaml' -not -path 'configs/sim/*' | sort)
+    [ "$n" -gt 0 ] || fail "no configs found"
+    ;;
+  run)
+    "$cli" run configs/examples/template.yaml --out "$tmp/runs" --log-level warn || fail "run exited $?"
+    for f in config.yaml results.csv summary.md; do
+      [ -s "$tmp/runs/latest/$f" ] || fail "missing $f in the run folder"
+    done
+    expect "$(cat "$tmp/runs/latest/results.csv")" "planner,Straight,template,exact_solution,41,20"
+    ;;
+  help)
+    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run"; do
+      # shellcheck disable=SC2086
+      out=$("$cli" $sub --help) || fail "--help of '$sub' exited $?"
+      expect "$out" "Examples:"
+    done
+    ;;
+  no_march_native)
+    [ -f "$cli" ] || fail "no $cli"
+    if grep -q -- "-march=native" "$cli"; then fail "-march=native in the build: it breaks the plugin ABI"; fi
+    ;;
+  *) fail "unknown case $case_name" ;;
+esac
+echo "PASS: $case_name"

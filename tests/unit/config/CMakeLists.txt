@@ -1,0 +1,1 @@
+orfield_add_test(config_test SOURCES param_schema_test.cpp yaml_util_test.cpp experiment_test.cpp)

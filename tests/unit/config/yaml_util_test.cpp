@@ -1,0 +1,48 @@
+#include "orfield/config/yaml_util.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace orfield::config {
+namespace {
+
+TEST(YamlUtil, MalformedYamlNamesFileLineAndColumn) {
+  auto node = loadYamlString("a: 1\nb: [1, 2\n", "broken.yaml");
+  ASSERT_FALSE(node.hasValue());
+  EXPECT_EQ(node.status().code(), core::StatusCode::kParseError);
+  EXPECT_NE(node.status().message().find("broken.yaml:"), std::string::npos)
+      << node.status().message();
+}
+
+TEST(YamlUtil, MissingAndEmptyFilesAreClearErrors) {
+  auto missing = loadYamlFile("/nonexistent/experiment.yaml");
+  EXPECT_EQ(missing.status().code(), core::StatusCode::kNotFound);
+  const std::string empty = ::testing::TempDir() + "orfield_empty.yaml";
+  std::ofstream(empty) << "";
+  auto e = loadYamlFile(empty);
+  ASSERT_FALSE(e.hasValue());
+  EXPECT_NE(e.status().message().find("empty"), std::string::npos);
+}
+
+TEST(YamlUtil, DeepMergeOverlaysMapsAndReplacesListsWithoutTouchingTheBase) {
+  const YAML::Node base = YAML::Load("{a: 1, m: {x: 1, y: 2}, l: [1, 2, 3]}");
+  const YAML::Node over = YAML::Load("{m: {y: 5, z: 6}, l: [9], b: true}");
+  const YAML::Node merged = deepMerge(base, over);
+  EXPECT_EQ(merged["a"].as<int>(), 1);
+  EXPECT_EQ(merged["m"]["x"].as<int>(), 1);
+  EXPECT_EQ(merged["m"]["y"].as<int>(), 5);
+  EXPECT_EQ(merged["m"]["z"].as<int>(), 6);
+  EXPECT_EQ(merged["l"].size(), 1u);
+  EXPECT_TRUE(merged["b"].as<bool>());
+  EXPECT_EQ(base["m"]["y"].as<int>(), 2);
+}
+
+TEST(YamlUtil, EditDistanceCountsEdits) {
+  EXPECT_EQ(editDistance("iterations", "iteratons"), 1u);
+  EXPECT_EQ(editDistance("", "abc"), 3u);
+  EXPECT_EQ(editDistance("same", "same"), 0u);
+}
+
+}  // namespace
+}  // namespace orfield::config

@@ -1,0 +1,1 @@
+orfield_add_test(log_test SOURCES logging_test.cpp LINK ompl::ompl)

@@ -1,0 +1,1 @@
+orfield_add_test(pipeline_test SOURCES atomic_file_test.cpp run_folder_test.cpp)

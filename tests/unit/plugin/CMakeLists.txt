@@ -1,0 +1,1 @@
+orfield_add_test(plugin_test SOURCES plugin_host_test.cpp build_fingerprint_test.cpp)
