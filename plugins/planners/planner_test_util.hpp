@@ -21,7 +21,7 @@ inline std::shared_ptr<orfield::plugin::Planner> loadPlanner(
   EXPECT_TRUE(info.hasValue()) << info.status().message();
   if (!info) return nullptr;
   YAML::Node merged = info.value()->schema->defaults();
-  for (const auto& kv : params) merged[kv.first] = kv.second;
+  for (const auto& kv : params) merged[kv.first.as<std::string>()] = kv.second;
   const auto issues = info.value()->schema->validate(merged, "test", "planners." + type);
   EXPECT_TRUE(issues.empty()) << orfield::config::issuesToStatus(issues).message();
   ctx.id = type;

@@ -10,3 +10,9 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/field_bezier.cpp
   ${CMAKE_CURRENT_LIST_DIR}/field_rrt_star.cpp
 )
+
+# Pictures of planning results: the plan area's only OpenCV user.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+target_sources(orfield_framework PRIVATE ${CMAKE_CURRENT_LIST_DIR}/plan_picture.cpp)
+target_include_directories(orfield_framework SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(orfield_framework PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -6,4 +6,5 @@ orfield_add_test(plan_unit_test SOURCES
   planning_circle_test.cpp
   field_filters_test.cpp
   field_bezier_test.cpp
-  field_rrt_star_test.cpp)
+  field_rrt_star_test.cpp
+  plan_picture_test.cpp)
