@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
                                         " (plugin ABI " + std::to_string(ORFIELD_ABI_MAJOR) + "." +
                                         std::to_string(ORFIELD_ABI_MINOR) + ")");
   app.require_subcommand(1);
+  app.fallthrough();  // global options may also follow the subcommand
 
   orfield::cli::GlobalOptions options;
   app.add_option("--log-level", options.log_level,

@@ -15,7 +15,7 @@ case "$case_name" in
     out=$("$cli" plugins list) || fail "plugins list exited $?"
     expect "$out" "planner"
     expect "$out" "template"
-    expect "$out" "$(dirname "$cli")/../lib/orfield/plugins/orfield_plugin_template.so"
+    expect "$out" "$(cd "$(dirname "$cli")/.." && pwd)/lib/orfield/plugins/orfield_plugin_template.so"
     ;;
   plugins_info)
     out=$("$cli" plugins info template) || fail "plugins info exited $?"

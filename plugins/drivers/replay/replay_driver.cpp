@@ -41,7 +41,7 @@ class ReplayDriver : public orfield::plugin::Driver {
  public:
   Status configure(const orfield::plugin::PluginContext& context) override {
     const YAML::Node& p = context.params;
-    params_.root = p["root"].as<std::string>();
+    params_.root = p["root"] ? p["root"].as<std::string>() : std::string();
     params_.sequence = p["sequence"].as<std::string>();
     params_.start_frame = p["start_frame"].as<int>();
     params_.max_frames = p["max_frames"].as<int>();

@@ -3,7 +3,7 @@
 parameters:
   root:
     type: string
-    default: ""
+    required: true
     description: Dataset root holding sequences/NN/ (relative paths resolve against the experiment's folder).
   sequence:
     type: string
