@@ -14,6 +14,7 @@ endforeach()
 add_library(orfield::framework ALIAS orfield_framework)
 set_target_properties(orfield_framework PROPERTIES
   OUTPUT_NAME orfield
+  EXPORT_NAME framework
   VERSION ${PROJECT_VERSION}
   SOVERSION ${ORFIELD_ABI_MAJOR})
 target_include_directories(orfield_framework PUBLIC
@@ -22,6 +23,8 @@ target_include_directories(orfield_framework PUBLIC
   $<INSTALL_INTERFACE:include>)
 # Boost.DLL with std::filesystem: no Boost.Filesystem in the plugin API.
 target_compile_definitions(orfield_framework PUBLIC BOOST_DLL_USE_STD_FS)
+# Consumers of the installed package (plugins) must compile as C++20 too.
+target_compile_features(orfield_framework PUBLIC cxx_std_20)
 target_link_libraries(orfield_framework
   PUBLIC Eigen3::Eigen Boost::headers spdlog::spdlog yaml-cpp
   PRIVATE ${CMAKE_DL_LIBS})
