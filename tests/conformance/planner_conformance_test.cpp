@@ -169,7 +169,8 @@ TEST_P(PlannerConformance, EmptyNanAndZeroFieldsGiveAStatusNeverACrash) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllPlanners, PlannerConformance, ::testing::ValuesIn(builtPluginTypes()),
+INSTANTIATE_TEST_SUITE_P(AllPlanners, PlannerConformance,
+                         ::testing::ValuesIn(builtPluginTypes(plugin::PluginKind::kPlanner)),
                          testName);
 
 }  // namespace
