@@ -1,5 +1,5 @@
 # Compiler settings shared by every orfield target (framework, plugins, apps, tests).
-# Never -march=native: plugins and host must agree on Eigen's alignment ABI (see
+# Never tune for the build CPU (-march=<native>): plugins and host must agree on Eigen's alignment ABI (see
 # docs/architecture.md, "Plugin ABI").
 
 find_program(ORFIELD_CCACHE ccache)

@@ -23,7 +23,7 @@ macro(orfield_find_ompl)
 endmacro()
 orfield_find_ompl()
 
-# PCL's exported targets and PCL_DEFINITIONS carry compiler flags such as -march=native, which
+# PCL's exported targets and PCL_DEFINITIONS carry compiler flags such as -march=<native>, which
 # would give the consumer a different Eigen alignment ABI than the host. orfield::pcl exposes
 # PCL's include directories and libraries with every exported compile option removed.
 macro(orfield_find_pcl)

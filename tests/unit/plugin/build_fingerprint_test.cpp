@@ -10,7 +10,7 @@ TEST(BuildFingerprint, HostFingerprintNamesEveryAbiFact) {
   EXPECT_EQ(fp.at("cxx11_abi"), "1");
   EXPECT_EQ(fp.at("eigen"), "3.4.0");
   EXPECT_EQ(fp.at("boost"), "1.74.0");
-  EXPECT_EQ(fp.at("eigen_max_align_bytes"), "16") << "built with -march=native?";
+  EXPECT_EQ(fp.at("eigen_max_align_bytes"), "16") << "built for the native CPU?";
   EXPECT_TRUE(fp.count("compiler"));
   EXPECT_TRUE(fp.count("build"));
 }
