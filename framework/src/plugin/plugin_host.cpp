@@ -185,12 +185,13 @@ Expected<const PluginInfo*> PluginHost::loadLibrary(const fs::path& file) {
   if (!cmp.conflicts.empty()) {
     std::string list;
     for (const std::string& c : cmp.conflicts) list += (list.empty() ? "" : "; ") + c;
-    return fail(StatusCode::kAbiMismatch,
-                "build fingerprint mismatch (" + list + ").\n  host:   " + hostBuildFingerprint() +
-                    "\n  plugin: " + fingerprint +
-                    "\n  Fix: rebuild the plugin with the host's compiler, Eigen and Boost, "
-                    "without -march=native and without redefining EIGEN_MAX_ALIGN_BYTES "
-                    "(orfield_add_plugin() sets the right flags)");
+    return fail(
+        StatusCode::kAbiMismatch,
+        "build fingerprint mismatch (" + list + ").\n  host:   " + hostBuildFingerprint() +
+            "\n  plugin: " + fingerprint +
+            "\n  Fix: rebuild the plugin with the host's compiler, Eigen and Boost, "
+            "without CPU-specific -march flags and without redefining EIGEN_MAX_ALIGN_BYTES "
+            "(orfield_add_plugin() sets the right flags)");
   }
   for (const std::string& w : cmp.warnings) {
     logger_->warn("plugin library {}: fingerprint differs in a compatible way ({})", file.string(),
