@@ -1,6 +1,12 @@
-# framework/src/eval: metrics, ground truth and categories of the evaluation harness.
+# framework/src/eval: metrics, ground truth, categories, trajectory fusion and the trajectory
+# picture of the evaluation harness. OpenCV is used by trajectory_picture.cpp only.
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/metrics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/category.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ground_truth.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fusion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trajectory_picture.cpp
 )
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+target_link_libraries(orfield_framework PRIVATE opencv_core opencv_imgproc)
+target_include_directories(orfield_framework SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
