@@ -6,6 +6,8 @@
 
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/log/logging.hpp"
+#include "orfield/observe/observer.hpp"
+#include "orfield/pipeline/evaluation_settings.hpp"
 
 namespace fs = std::filesystem;
 using orfield::core::Expected;
@@ -20,6 +22,10 @@ const PluginSpec* Experiment::findField(const std::string& id) const {
   return nullptr;
 }
 
+std::string Experiment::methodName(const std::string& field, const std::string& planner) {
+  return field == "none" ? planner : field + "/" + planner;
+}
+
 const PluginSpec* Experiment::findPlanner(const std::string& id) const {
   for (const PluginSpec& s : planners) {
     if (s.id == id) return &s;
@@ -29,8 +35,9 @@ const PluginSpec* Experiment::findPlanner(const std::string& id) const {
 
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"name",   "description", "seed",     "plugin_paths",
-                                                "driver", "fields",      "planners", "ablation"};
+const std::vector<std::string> kTopLevelKeys = {
+    "name",   "description", "seed",     "plugin_paths", "driver",
+    "fields", "planners",    "ablation", "observation",  "evaluation"};
 
 class Loader {
  public:
@@ -57,6 +64,7 @@ class Loader {
     readSection((*root)["fields"], "fields", plugin::PluginKind::kFieldSource, exp_.fields);
     readSection((*root)["planners"], "planners", plugin::PluginKind::kPlanner, exp_.planners);
     readAblation((*root)["ablation"]);
+    readSettings(*root);
     ORFIELD_RETURN_IF_ERROR(issuesToStatus(issues_).withContext(file_.string()));
     return exp_;
   }
@@ -77,6 +85,21 @@ class Loader {
     std::string known;
     for (const std::string& k : kTopLevelKeys) known += (known.empty() ? "" : ", ") + k;
     issue(key, name, message + "; known keys: " + known);
+  }
+
+  // `observation:` and `evaluation:` are validated here so that `config validate` reports them;
+  // the runner reads them again from the stored nodes.
+  void readSettings(const YAML::Node& root) {
+    if (const YAML::Node obs = root["observation"]) {
+      auto params = observe::ObserverParams::fromYaml(obs);
+      if (!params) issue(obs, "observation", params.status().message());
+      exp_.observation = YAML::Clone(obs);
+    }
+    if (const YAML::Node ev = root["evaluation"]) {
+      auto settings = pipeline::EvaluationSettings::fromYaml(ev);
+      if (!settings) issue(ev, "evaluation", settings.status().message());
+      exp_.evaluation = YAML::Clone(ev);
+    }
   }
 
   void readScalars(const YAML::Node& root) {
@@ -206,8 +229,10 @@ class Loader {
       }
       const std::string field = pair[0].as<std::string>(), planner = pair[1].as<std::string>();
       bool ok = true;
-      if (!exp_.findField(field)) {
-        issue(pair[0], path, "field id '" + field + "' is not defined under fields:");
+      if (field != "none" && !exp_.findField(field)) {
+        issue(pair[0], path,
+              "field id '" + field + "' is not defined under fields: (or 'none' for a field-free "
+              "planner)");
         ok = false;
       }
       if (!exp_.findPlanner(planner)) {
@@ -266,6 +291,8 @@ YAML::Node effectiveConfig(const Experiment& e) {
     ablation.push_back(pair);
   }
   root["ablation"] = ablation;
+  if (e.observation && !e.observation.IsNull()) root["observation"] = YAML::Clone(e.observation);
+  if (e.evaluation && !e.evaluation.IsNull()) root["evaluation"] = YAML::Clone(e.evaluation);
   return root;
 }
 

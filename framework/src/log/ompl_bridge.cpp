@@ -22,8 +22,8 @@ class SpdlogOutputHandler : public ompl::msg::OutputHandler {
       case ompl::msg::LOG_DEBUG:
         logger_->debug("[ompl] {} ({}:{})", text, filename, line);
         break;
-      case ompl::msg::LOG_INFO:
-        logger_->info("[ompl] {}", text);
+      case ompl::msg::LOG_INFO:  // per-call chatter ("Created 391 new states"): debug level
+        logger_->debug("[ompl] {}", text);
         break;
       case ompl::msg::LOG_WARN:
         logger_->warn("[ompl] {}", text);

@@ -163,6 +163,18 @@ void Observer::setDtwAlignment(std::vector<std::size_t> route_index_per_frame) {
   dtw_ = std::move(route_index_per_frame);
 }
 
+void Observer::remember(std::shared_ptr<const core::Frame> frame) {
+  if (!frame) return;
+  if (params_.route_alignment == RouteAlignment::kCausal && frame->route &&
+      frame->route->size() >= 2) {
+    localiser_.update(*frame->route, core::toPose2(frame->pose));
+  }
+  if (params_.past_scans > 0) {
+    history_.push_back(std::move(frame));
+    while (static_cast<int>(history_.size()) > 4 * params_.past_scans + 4) history_.pop_front();
+  }
+}
+
 core::Expected<core::Observation> Observer::observe(std::shared_ptr<const core::Frame> frame) {
   if (!frame) return core::invalidArgument("observe: frame is null");
   ORFIELD_RETURN_IF_ERROR(

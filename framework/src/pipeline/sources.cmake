@@ -1,5 +1,14 @@
-# framework/src/pipeline: sources of the orfield::framework library.
+# framework/src/pipeline: run folders, the dry run and the ablation runner (with its result
+# files, summaries and pictures).
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/run_folder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dry_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/evaluation_settings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plugin_set.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/result_record.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/summary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_viz.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ablation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/merge.cpp
 )

@@ -1,6 +1,7 @@
 // Experiment: a parsed, validated experiment config. It names a driver, field sources and
-// planners by id, each with `plugin:` (the type) and its parameters, Nav2-style, and an
-// `ablation:` list of (field, planner) pairs or `all`. Loading merges each plugin's defaults
+// planners by id, each with `plugin:` (the type) and its parameters, Nav2-style, an
+// `ablation:` list of (field, planner) pairs or `all`, and the `observation:` and `evaluation:`
+// settings of the runner. Loading merges each plugin's defaults
 // under the experiment and validates against the plugin's schema (docs/config.md).
 #pragma once
 
@@ -37,10 +38,15 @@ struct ORFIELD_API Experiment {
   std::optional<PluginSpec> driver;
   std::vector<PluginSpec> fields;
   std::vector<PluginSpec> planners;
-  std::vector<std::pair<std::string, std::string>> ablation;  // (field id, planner id)
+  // (field id, planner id); the field id `none` runs a field-free planner (e.g. Modular RRT*).
+  std::vector<std::pair<std::string, std::string>> ablation;
+  YAML::Node observation;  // `observation:` (observe::ObserverParams), validated; null = defaults
+  YAML::Node evaluation;   // `evaluation:` (pipeline::EvaluationSettings), validated
 
   const PluginSpec* findField(const std::string& id) const;
   const PluginSpec* findPlanner(const std::string& id) const;
+  // The ablation's method name of a pair: "field/planner", or the planner id for `none`.
+  static std::string methodName(const std::string& field, const std::string& planner);
 };
 
 // Reads `file`, adds its plugin_paths to the host, scans the host, then validates every block.

@@ -56,6 +56,10 @@ class ORFIELD_API Observer {
   // initial field; free space needs labels (labels source) or points (geometric).
   core::Expected<core::Observation> observe(std::shared_ptr<const core::Frame> frame);
 
+  // Keeps `frame` in the scan history and the route localiser without observing it: for the
+  // frames a runner skips, so the next observation sees the same past as in a full run.
+  void remember(std::shared_ptr<const core::Frame> frame);
+
   const ObserverParams& params() const { return params_; }
 
  private:

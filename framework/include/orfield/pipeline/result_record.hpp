@@ -1,0 +1,77 @@
+// ResultRecord: one row of an ablation (sequence x frame x field x planner): its status, both
+// metric definitions at 10 m and 20 m, the per-stage times, the ego pose and the planned path.
+// `metrics.jsonl` holds one record per line and is the run's source of truth; `results.csv` is
+// its projection on the configured metric. Both are written a frame at a time, so a killed run
+// leaves at most one partial frame, which resuming drops.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "orfield/core/expected.hpp"
+#include "orfield/core/path.hpp"
+#include "orfield/core/pose.hpp"
+#include "orfield/eval/metrics.hpp"
+#include "orfield/export.hpp"
+
+namespace orfield::pipeline {
+
+inline constexpr std::array<double, 2> kRadiiM = {10.0, 20.0};
+
+struct StageTimes {
+  double observe_ms = 0.0;  // the frame's observation (shared by every pair of the frame)
+  double field_ms = 0.0;    // this row's field (shared by every planner on that field)
+  double plan_ms = 0.0;     // this row's planner call
+  double metrics_ms = 0.0;  // this row's metrics
+  double read_ms = 0.0;     // the driver's next() (scan read or simulated)
+  double frame_ms = 0.0;    // the frame's processing: observation to the last metric, every
+                            // pair included, pictures excluded (same on all its rows)
+};
+
+struct ResultRecord {
+  std::string sequence;
+  std::int64_t frame = 0;
+  int pair = 0;  // index of the pair in the ablation (the row order inside a frame)
+  std::string field, planner, category;
+  std::string status;   // a PlanStatus name, or failed / field_failed / observe_failed
+  std::string message;  // the Status or the planner's note
+  std::array<eval::MetricResult, 2> paper, arc_length;  // at kRadiiM
+  double ground_truth_length_m = 0.0;
+  StageTimes times;
+  core::Pose2 ego_in_map;
+  core::Path path;  // planned, ego frame
+
+  // A plugin returned an error (no metrics). A planner that answers OK without a path is not
+  // failed: the paper scores its empty path as the ego cell.
+  bool failed() const;
+  const std::array<eval::MetricResult, 2>& metrics(eval::MetricDefinition d) const {
+    return d == eval::MetricDefinition::kPaper ? paper : arc_length;
+  }
+};
+
+ORFIELD_API std::string toJsonLine(const ResultRecord& record);  // no trailing newline
+ORFIELD_API core::Expected<ResultRecord> fromJsonLine(const std::string& line);
+
+ORFIELD_API std::string csvHeader();
+ORFIELD_API std::string toCsvLine(const ResultRecord& record, eval::MetricDefinition definition);
+
+struct ReadRecords {
+  std::vector<ResultRecord> records;
+  int dropped_lines = 0;  // unparsable (a partial last line of a killed run)
+};
+// Reads a metrics.jsonl; a missing file gives no records.
+ORFIELD_API core::Expected<ReadRecords> readRecords(const std::filesystem::path& jsonl);
+
+// Sorts by (sequence, frame, pair) and removes duplicates of that key (the first one wins).
+ORFIELD_API void sortRecords(std::vector<ResultRecord>* records);
+
+// Writes metrics.jsonl and results.csv of `records` atomically into `dir`.
+ORFIELD_API core::Status writeRecordFiles(const std::filesystem::path& dir,
+                                          const std::vector<ResultRecord>& records,
+                                          eval::MetricDefinition definition);
+
+}  // namespace orfield::pipeline

@@ -1,0 +1,79 @@
+#include "orfield/pipeline/merge.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include "orfield/pipeline/evaluation_settings.hpp"
+#include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/run_viz.hpp"
+#include "orfield/pipeline/summary.hpp"
+
+namespace fs = std::filesystem;
+
+namespace orfield::pipeline {
+
+core::Expected<MergeSummary> mergeRuns(const std::vector<fs::path>& dirs, const fs::path& out_dir,
+                                       const std::shared_ptr<spdlog::logger>& logger) {
+  if (dirs.empty()) return core::invalidArgument("merge: no run folders given");
+  MergeSummary summary;
+  std::optional<RunInfo> info;
+  std::vector<ResultRecord> records;
+  for (const fs::path& dir : dirs) {
+    auto run = readRunInfo(dir);
+    if (!run) return run.status();
+    if (!info) {
+      info = run.value();
+    } else if (run->pairs != info->pairs || run->definition != info->definition ||
+               run->metrics_enabled != info->metrics_enabled) {
+      return core::failedPrecondition("merge: " + dir.string() +
+                                      " comes from a different ablation than " +
+                                      dirs.front().string() + " (pairs or metric definition)");
+    }
+    auto read = readRecords(dir / "metrics.jsonl");
+    if (!read) return read.status();
+    if (read->dropped_lines > 0) {
+      logger->warn("merge: {}: {} unreadable lines dropped (an interrupted shard: resume it first)",
+                   dir.string(), read->dropped_lines);
+    }
+    records.insert(records.end(), read->records.begin(), read->records.end());
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("route_", 0) == 0 && entry.path().extension() == ".csv" &&
+          !fs::exists(out_dir / name)) {
+        std::error_code ec;
+        fs::copy_file(entry.path(), out_dir / name, ec);
+        if (ec) return core::ioError(out_dir.string() + ": cannot copy " + name);
+      }
+    }
+    ++summary.folders;
+  }
+  const std::size_t before = records.size();
+  sortRecords(&records);
+  summary.duplicates = before - records.size();
+  summary.rows = records.size();
+
+  // The evaluation settings (fusion parameters) of the first folder's effective config.
+  EvaluationSettings settings;
+  const fs::path config = dirs.front() / "config.yaml";
+  if (fs::exists(config)) {
+    try {
+      const YAML::Node root = YAML::LoadFile(config.string());
+      auto s = EvaluationSettings::fromYaml(root["evaluation"]);
+      if (!s) return s.status().withContext(config.string());
+      settings = s.value();
+    } catch (const YAML::Exception& e) {
+      return core::parseError(config.string() + ": " + e.what());
+    }
+    std::error_code ec;
+    fs::copy_file(config, out_dir / "config.yaml", fs::copy_options::overwrite_existing, ec);
+  }
+  info->notes.clear();
+  info->notes.push_back("merged from " + std::to_string(dirs.size()) + " run folders");
+  ORFIELD_RETURN_IF_ERROR(writeRecordFiles(out_dir, records, info->definition));
+  ORFIELD_RETURN_IF_ERROR(writeRunInfo(out_dir, info.value()));
+  auto fused = writeSequencePictures(out_dir, records, info.value(), settings);
+  if (!fused) return fused.status();
+  ORFIELD_RETURN_IF_ERROR(writeSummaries(out_dir, records, info.value(), fused.value()));
+  return summary;
+}
+
+}  // namespace orfield::pipeline

@@ -1,0 +1,190 @@
+#include "orfield/pipeline/result_record.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "orfield/io/atomic_file.hpp"
+
+namespace orfield::pipeline {
+namespace {
+
+using nlohmann::json;
+
+json metricJson(const eval::MetricResult& m) {
+  if (!m.evaluated) return json{{"skipped", m.skip_reason}};
+  return json{{"ade", m.ade_m}, {"fde", m.fde_m}, {"hit", m.hit_rate}, {"cov", m.coverage}};
+}
+
+eval::MetricResult metricFrom(const json& j) {
+  eval::MetricResult m;
+  if (j.contains("skipped")) {
+    m.skip_reason = j.at("skipped").get<std::string>();
+    return m;
+  }
+  m.evaluated = true;
+  m.ade_m = j.at("ade").get<double>();
+  m.fde_m = j.at("fde").get<double>();
+  m.hit_rate = j.at("hit").get<double>();
+  m.coverage = j.at("cov").get<double>();
+  return m;
+}
+
+std::string number(double v, int digits) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += "\"\"";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+bool ResultRecord::failed() const {
+  return status == "failed" || status == "field_failed" || status == "observe_failed";
+}
+
+std::string toJsonLine(const ResultRecord& r) {
+  json path = json::array();
+  for (const Eigen::Vector2d& p : r.path.points) {
+    path.push_back({std::round(p.x() * 1000.0) / 1000.0, std::round(p.y() * 1000.0) / 1000.0});
+  }
+  json j{{"sequence", r.sequence},
+         {"frame", r.frame},
+         {"pair", r.pair},
+         {"field", r.field},
+         {"planner", r.planner},
+         {"category", r.category},
+         {"status", r.status},
+         {"message", r.message},
+         {"ground_truth_length_m", r.ground_truth_length_m},
+         {"ego", {r.ego_in_map.x, r.ego_in_map.y, r.ego_in_map.yaw}},
+         {"path", path},
+         {"times",
+          {{"observe_ms", r.times.observe_ms},
+           {"field_ms", r.times.field_ms},
+           {"plan_ms", r.times.plan_ms},
+           {"metrics_ms", r.times.metrics_ms},
+           {"read_ms", r.times.read_ms},
+           {"frame_ms", r.times.frame_ms}}}};
+  for (std::size_t i = 0; i < kRadiiM.size(); ++i) {
+    const std::string key = std::to_string(static_cast<int>(kRadiiM[i])) + "m";
+    j["paper"][key] = metricJson(r.paper[i]);
+    j["arc_length"][key] = metricJson(r.arc_length[i]);
+  }
+  return j.dump();
+}
+
+core::Expected<ResultRecord> fromJsonLine(const std::string& line) {
+  try {
+    const json j = json::parse(line);
+    ResultRecord r;
+    r.sequence = j.at("sequence").get<std::string>();
+    r.frame = j.at("frame").get<std::int64_t>();
+    r.pair = j.at("pair").get<int>();
+    r.field = j.at("field").get<std::string>();
+    r.planner = j.at("planner").get<std::string>();
+    r.category = j.at("category").get<std::string>();
+    r.status = j.at("status").get<std::string>();
+    r.message = j.at("message").get<std::string>();
+    r.ground_truth_length_m = j.at("ground_truth_length_m").get<double>();
+    const json& ego = j.at("ego");
+    r.ego_in_map = {ego.at(0).get<double>(), ego.at(1).get<double>(), ego.at(2).get<double>()};
+    for (const json& p : j.at("path")) r.path.points.emplace_back(p.at(0), p.at(1));
+    const json& t = j.at("times");
+    r.times = {t.at("observe_ms"), t.at("field_ms"),   t.at("plan_ms"),
+               t.at("metrics_ms"), t.at("read_ms"), t.at("frame_ms")};
+    for (std::size_t i = 0; i < kRadiiM.size(); ++i) {
+      const std::string key = std::to_string(static_cast<int>(kRadiiM[i])) + "m";
+      r.paper[i] = metricFrom(j.at("paper").at(key));
+      r.arc_length[i] = metricFrom(j.at("arc_length").at(key));
+    }
+    return r;
+  } catch (const std::exception& e) {
+    return core::parseError(std::string("not a result record: ") + e.what());
+  }
+}
+
+std::string csvHeader() {
+  std::string h = "sequence,frame,field,planner,category,status";
+  for (double r : kRadiiM) {
+    const std::string s = "_" + std::to_string(static_cast<int>(r)) + "m";
+    h += ",ade" + s + ",fde" + s + ",hitrate" + s + ",coverage" + s;
+  }
+  return h + ",observe_ms,field_ms,plan_ms,metrics_ms,read_ms,frame_ms,message";
+}
+
+std::string toCsvLine(const ResultRecord& r, eval::MetricDefinition d) {
+  std::ostringstream o;
+  o << csvField(r.sequence) << ',' << r.frame << ',' << csvField(r.field) << ','
+    << csvField(r.planner) << ',' << r.category << ',' << r.status;
+  for (const eval::MetricResult& m : r.metrics(d)) {
+    if (m.evaluated) {
+      o << ',' << number(m.ade_m, 4) << ',' << number(m.fde_m, 4) << ',' << number(m.hit_rate, 0)
+        << ',' << number(m.coverage, 4);
+    } else {
+      o << ",,,,";
+    }
+  }
+  o << ',' << number(r.times.observe_ms, 3) << ',' << number(r.times.field_ms, 3) << ','
+    << number(r.times.plan_ms, 3) << ',' << number(r.times.metrics_ms, 3) << ','
+    << number(r.times.read_ms, 3) << ',' << number(r.times.frame_ms, 3) << ',' << csvField(r.message);
+  return o.str();
+}
+
+core::Expected<ReadRecords> readRecords(const std::filesystem::path& jsonl) {
+  ReadRecords out;
+  std::error_code ec;
+  if (!std::filesystem::exists(jsonl, ec)) return out;
+  std::ifstream in(jsonl);
+  if (!in) return core::ioError(jsonl.string() + ": cannot open");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    auto record = fromJsonLine(line);
+    if (!record) {
+      ++out.dropped_lines;
+      continue;
+    }
+    out.records.push_back(std::move(record.value()));
+  }
+  return out;
+}
+
+void sortRecords(std::vector<ResultRecord>* records) {
+  auto key = [](const ResultRecord& r) { return std::tie(r.sequence, r.frame, r.pair); };
+  std::stable_sort(records->begin(), records->end(),
+                   [&](const ResultRecord& a, const ResultRecord& b) { return key(a) < key(b); });
+  records->erase(std::unique(records->begin(), records->end(),
+                             [&](const ResultRecord& a, const ResultRecord& b) {
+                               return key(a) == key(b);
+                             }),
+                 records->end());
+}
+
+core::Status writeRecordFiles(const std::filesystem::path& dir,
+                              const std::vector<ResultRecord>& records,
+                              eval::MetricDefinition definition) {
+  std::string jsonl, csv = csvHeader() + "\n";
+  for (const ResultRecord& r : records) {
+    jsonl += toJsonLine(r) + "\n";
+    csv += toCsvLine(r, definition) + "\n";
+  }
+  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "metrics.jsonl", jsonl));
+  return io::writeFileAtomic(dir / "results.csv", csv);
+}
+
+}  // namespace orfield::pipeline

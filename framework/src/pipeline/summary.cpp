@@ -1,0 +1,357 @@
+#include "orfield/pipeline/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "orfield/config/experiment.hpp"
+#include "orfield/io/atomic_file.hpp"
+
+namespace orfield::pipeline {
+namespace {
+
+struct Metric {
+  const char* name;
+  const char* tex;
+  bool lower_is_better;
+  double eval::MetricResult::*value;
+};
+const Metric kMetrics[] = {{"ADE", "ADE", true, &eval::MetricResult::ade_m},
+                           {"FDE", "FDE", true, &eval::MetricResult::fde_m},
+                           {"HitRate", "HitRate", false, &eval::MetricResult::hit_rate},
+                           {"Coverage", "Coverage", false, &eval::MetricResult::coverage}};
+
+struct Mean {
+  double sum = 0.0;
+  int n = 0;
+  void add(double v) {
+    sum += v;
+    ++n;
+  }
+  double value() const { return n ? sum / n : std::nan(""); }
+};
+
+std::string fmt(double v, int digits = 2) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string methodOf(const RunInfo& info, int pair) {
+  return config::Experiment::methodName(info.pairs[pair].first, info.pairs[pair].second);
+}
+
+// Means of one metric: row key (sequence or category) -> pair -> mean.
+using Table = std::map<std::string, std::map<int, Mean>>;
+
+Table tableOf(const std::vector<ResultRecord>& records, eval::MetricDefinition d, std::size_t k,
+              double eval::MetricResult::*value, bool by_category) {
+  Table t;
+  for (const ResultRecord& r : records) {
+    if (r.failed()) continue;
+    const eval::MetricResult& m = r.metrics(d)[k];
+    if (!m.evaluated) continue;
+    t[by_category ? r.category : r.sequence][r.pair].add(m.*value);
+    t["all"][r.pair].add(m.*value);
+  }
+  return t;
+}
+
+// Best cell of a row (index of the pair), -1 when none.
+int bestOf(const std::map<int, Mean>& row, bool lower) {
+  int best = -1;
+  double bv = 0.0;
+  for (const auto& [pair, mean] : row) {
+    const double v = mean.value();
+    if (!std::isfinite(v)) continue;
+    if (best < 0 || (lower ? v < bv - 1e-12 : v > bv + 1e-12)) {
+      best = pair;
+      bv = v;
+    }
+  }
+  return best;
+}
+
+std::vector<std::string> rowKeys(const Table& t) {
+  std::vector<std::string> keys;
+  for (const auto& [k, _] : t) {
+    if (k != "all") keys.push_back(k);
+  }
+  if (t.count("all")) keys.push_back("all");
+  return keys;
+}
+
+void markdownTable(std::ostringstream& md, const Table& t, const RunInfo& info, bool lower,
+                   const std::string& first_column) {
+  md << "| " << first_column << " |";
+  for (std::size_t p = 0; p < info.pairs.size(); ++p) md << " " << methodOf(info, int(p)) << " |";
+  md << "\n|---|";
+  for (std::size_t p = 0; p < info.pairs.size(); ++p) md << "---|";
+  md << "\n";
+  for (const std::string& key : rowKeys(t)) {
+    const auto& row = t.at(key);
+    const int best = bestOf(row, lower);
+    md << "| " << key << " |";
+    for (std::size_t p = 0; p < info.pairs.size(); ++p) {
+      auto it = row.find(int(p));
+      const std::string v = it == row.end() ? "-" : fmt(it->second.value());
+      md << " " << (int(p) == best ? "**" + v + "**" : v) << " |";
+    }
+    md << "\n";
+  }
+  md << "\n";
+}
+
+std::string texEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '&' || c == '%' || c == '#') out += '\\';
+    if (c == '\'') {
+      out += "$^\\prime$";
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+core::Status writeRunInfo(const std::filesystem::path& dir, const RunInfo& info) {
+  nlohmann::json j;
+  j["name"] = info.name;
+  j["metrics"] = info.metrics_enabled ? std::string(eval::metricDefinitionName(info.definition))
+                                      : std::string("none");
+  j["pairs"] = nlohmann::json::array();
+  for (const auto& [f, p] : info.pairs) j["pairs"].push_back({f, p});
+  j["notes"] = info.notes;
+  return io::writeFileAtomic(dir / "run.json", j.dump(2) + "\n");
+}
+
+core::Expected<RunInfo> readRunInfo(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "run.json";
+  std::ifstream in(file);
+  if (!in) return core::notFound(file.string() + ": missing (not an `orfield ablate` run folder?)");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    RunInfo info;
+    info.name = j.at("name").get<std::string>();
+    const std::string m = j.at("metrics").get<std::string>();
+    info.metrics_enabled = m != "none";
+    if (info.metrics_enabled) {
+      auto d = eval::parseMetricDefinition(m);
+      if (!d) return d.status().withContext(file.string());
+      info.definition = d.value();
+    }
+    for (const auto& p : j.at("pairs"))
+      info.pairs.emplace_back(p.at(0).get<std::string>(), p.at(1).get<std::string>());
+    info.notes = j.value("notes", std::vector<std::string>{});
+    return info;
+  } catch (const std::exception& e) {
+    return core::parseError(file.string() + ": " + e.what());
+  }
+}
+
+core::Status writeSummaries(const std::filesystem::path& dir,
+                            const std::vector<ResultRecord>& records, const RunInfo& info,
+                            const std::string& extra_markdown) {
+  const eval::MetricDefinition d = info.definition;
+  const std::string dname(eval::metricDefinitionName(d));
+  std::set<std::pair<std::string, std::int64_t>> frames;
+  std::set<std::string> sequences;
+  std::map<int, int> failed;
+  std::map<int, std::string> first_failure;
+  std::map<std::string, std::set<std::pair<std::string, std::int64_t>>> category_frames;
+  for (const ResultRecord& r : records) {
+    frames.insert({r.sequence, r.frame});
+    sequences.insert(r.sequence);
+    category_frames[r.category].insert({r.sequence, r.frame});
+    if (r.failed()) {
+      if (failed[r.pair]++ == 0) first_failure[r.pair] = r.status + ": " + r.message;
+    }
+  }
+
+  std::ostringstream md;
+  md << "# " << info.name << ": ablation summary\n\n"
+     << frames.size() << " frames of " << sequences.size() << " sequence(s), "
+     << info.pairs.size() << " methods, " << records.size() << " rows. Metric definition in the "
+     << "tables: `" << (info.metrics_enabled ? dname : std::string("none")) << "`"
+     << " (see docs/evaluation.md). Per-row values: results.csv, metrics.jsonl. Times: "
+        "timing.md.\n\n";
+  for (const std::string& note : info.notes) md << "* " << note << "\n";
+  if (!info.notes.empty()) md << "\n";
+  std::int64_t total_failed = 0;
+  for (const auto& [p, n] : failed) total_failed += n;
+  md << "Failed rows (a plugin returned an error; no metrics): " << total_failed << "\n\n";
+  if (total_failed > 0) {
+    md << "| method | failed rows | first failure |\n|---|---|---|\n";
+    for (const auto& [p, n] : failed)
+      md << "| " << methodOf(info, p) << " | " << n << " | " << first_failure[p] << " |\n";
+    md << "\n";
+  }
+
+  std::ostringstream tex;
+  tex << "% " << info.name << ": generated by `orfield ablate` (metric definition " << dname
+      << ")\n\\begin{tabular}{@{}r|" << std::string(info.pairs.size(), 'c') << "@{}}\n\\toprule\n"
+      << "Seq";
+  for (std::size_t p = 0; p < info.pairs.size(); ++p)
+    tex << " & \\textbf{" << texEscape(methodOf(info, int(p))) << "}";
+  tex << "\\\\\n";
+
+  if (info.metrics_enabled) {
+    for (std::size_t k = 0; k < kRadiiM.size(); ++k) {
+      const std::string radius = std::to_string(static_cast<int>(kRadiiM[k])) + " m";
+      for (const Metric& m : kMetrics) {
+        const Table t = tableOf(records, d, k, m.value, false);
+        md << "## " << m.name << " at " << radius << " (" << dname << ", "
+           << (m.lower_is_better ? "lower" : "higher") << " is better)\n\n";
+        markdownTable(md, t, info, m.lower_is_better, "sequence");
+        tex << "\\midrule\n\\multicolumn{" << info.pairs.size() + 1 << "}{c}{" << m.tex << "$_{"
+            << static_cast<int>(kRadiiM[k]) << "m}" << (m.lower_is_better ? "\\downarrow" : "\\uparrow")
+            << "$}\\\\\n\\midrule\n";
+        for (const std::string& key : rowKeys(t)) {
+          const auto& row = t.at(key);
+          const int best = bestOf(row, m.lower_is_better);
+          tex << texEscape(key);
+          for (std::size_t p = 0; p < info.pairs.size(); ++p) {
+            auto it = row.find(int(p));
+            const std::string v = it == row.end() ? "-" : fmt(it->second.value());
+            tex << " & " << (int(p) == best ? "\\textbf{" + v + "}" : v);
+          }
+          tex << "\\\\\n";
+        }
+      }
+    }
+    md << "## By category at 20 m (" << dname << "): ADE / FDE / HitRate\n\n";
+    const Table ade = tableOf(records, d, 1, &eval::MetricResult::ade_m, true);
+    const Table fde = tableOf(records, d, 1, &eval::MetricResult::fde_m, true);
+    const Table hit = tableOf(records, d, 1, &eval::MetricResult::hit_rate, true);
+    md << "| category | frames |";
+    for (std::size_t p = 0; p < info.pairs.size(); ++p) md << " " << methodOf(info, int(p)) << " |";
+    md << "\n|---|---|";
+    for (std::size_t p = 0; p < info.pairs.size(); ++p) md << "---|";
+    md << "\n";
+    for (const std::string& key : rowKeys(ade)) {
+      md << "| " << key << " | "
+         << (key == "all" ? frames.size() : category_frames[key].size()) << " |";
+      const int best = bestOf(ade.at(key), true);
+      for (std::size_t p = 0; p < info.pairs.size(); ++p) {
+        auto get = [&](const Table& t) {
+          auto it = t.at(key).find(int(p));
+          return it == t.at(key).end() ? std::string("-") : fmt(it->second.value());
+        };
+        const std::string cell = get(ade) + " / " + get(fde) + " / " + get(hit);
+        md << " " << (int(p) == best ? "**" + cell + "**" : cell) << " |";
+      }
+      md << "\n";
+    }
+    md << "\n";
+
+    md << "## Both metric definitions side by side (all frames)\n\n"
+       << "`paper`: the authors' evaluator (21 circle samples incl. the origin, radius shrunk to "
+          "the ground truth, straight extension). `arc_length`: arc-length stations k R/20; "
+          "frames whose ground truth is shorter than R are skipped (counted).\n\n"
+       << "| method | ADE10 paper | ADE10 arc | FDE10 paper | FDE10 arc | ADE20 paper | ADE20 "
+          "arc | FDE20 paper | FDE20 arc | arc skipped 10/20 m |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t p = 0; p < info.pairs.size(); ++p) {
+      Mean v[2][2][2];  // radius, metric (ade, fde), definition
+      int skipped[2] = {0, 0};
+      for (const ResultRecord& r : records) {
+        if (r.pair != int(p) || r.failed()) continue;
+        for (std::size_t k = 0; k < 2; ++k) {
+          if (r.paper[k].evaluated) {
+            v[k][0][0].add(r.paper[k].ade_m);
+            v[k][1][0].add(r.paper[k].fde_m);
+          }
+          if (r.arc_length[k].evaluated) {
+            v[k][0][1].add(r.arc_length[k].ade_m);
+            v[k][1][1].add(r.arc_length[k].fde_m);
+          } else {
+            ++skipped[k];
+          }
+        }
+      }
+      md << "| " << methodOf(info, int(p));
+      for (int k = 0; k < 2; ++k) {
+        for (int m = 0; m < 2; ++m)
+          md << " | " << fmt(v[k][m][0].value()) << " | " << fmt(v[k][m][1].value());
+      }
+      md << " | " << skipped[0] << " / " << skipped[1] << " |\n";
+    }
+    md << "\n";
+  }
+  tex << "\\bottomrule\n\\end{tabular}\n";
+  md << extra_markdown;
+  if (!extra_markdown.empty()) md << "\n";
+  md << "Pictures: `viz/` (per-frame field and plan panels, `fused_<sequence>.png`).\n";
+
+  // timing.md
+  std::ostringstream tm;
+  tm << "# " << info.name << ": timing\n\nMedian milliseconds over " << frames.size()
+     << " frames (wall clock, this machine). The observation is built once per frame and each "
+        "field once per frame, shared by every planner on it.\n\n"
+     << "| method | field [ms] | plan [ms] | metrics [ms] | field + plan [ms] |\n"
+     << "|---|---|---|---|---|\n";
+  std::map<int, std::vector<double>> field_ms, plan_ms, metrics_ms, both_ms;
+  std::map<std::pair<std::string, std::int64_t>, std::vector<const ResultRecord*>> by_frame;
+  for (const ResultRecord& r : records) {
+    field_ms[r.pair].push_back(r.times.field_ms);
+    plan_ms[r.pair].push_back(r.times.plan_ms);
+    metrics_ms[r.pair].push_back(r.times.metrics_ms);
+    both_ms[r.pair].push_back(r.times.field_ms + r.times.plan_ms);
+    by_frame[{r.sequence, r.frame}].push_back(&r);
+  }
+  for (std::size_t p = 0; p < info.pairs.size(); ++p) {
+    tm << "| " << methodOf(info, int(p)) << " | " << fmt(median(field_ms[int(p)]), 3) << " | "
+       << fmt(median(plan_ms[int(p)]), 3) << " | " << fmt(median(metrics_ms[int(p)]), 3) << " | "
+       << fmt(median(both_ms[int(p)]), 3) << " |\n";
+  }
+  std::vector<double> observe, frame, parts, unshared, ratio, read;
+  for (const auto& [key, rows] : by_frame) {
+    double sum = rows.front()->times.observe_ms, alone = 0.0;
+    std::set<std::string> seen_fields;
+    for (const ResultRecord* r : rows) {
+      if (r->field != "none" && seen_fields.insert(r->field).second) sum += r->times.field_ms;
+      sum += r->times.plan_ms + r->times.metrics_ms;
+      alone += r->times.observe_ms + r->times.field_ms + r->times.plan_ms + r->times.metrics_ms;
+    }
+    observe.push_back(rows.front()->times.observe_ms);
+    frame.push_back(rows.front()->times.frame_ms);
+    read.push_back(rows.front()->times.read_ms);
+    parts.push_back(sum);
+    unshared.push_back(alone);
+    if (sum > 0.0) ratio.push_back(rows.front()->times.frame_ms / sum);
+  }
+  tm << "\n## Per frame\n\n| stage | median [ms] |\n|---|---|\n"
+     << "| observation (once per frame) | " << fmt(median(observe), 3) << " |\n"
+     << "| sum of parts (observation + each field once + every plan + metrics) | "
+     << fmt(median(parts), 3) << " |\n"
+     << "| whole frame, measured (observation to the last metric, pictures excluded) | "
+     << fmt(median(frame), 3) << " |\n"
+     << "| driver read (scan read or simulated; not part of the frame) | " << fmt(median(read), 3)
+     << " |\n"
+     << "| without sharing (every pair builds its own observation and field) | "
+     << fmt(median(unshared), 3) << " |\n\n"
+     << "Whole frame / sum of parts: median " << fmt(median(ratio), 3)
+     << " (the target is at most 1.10).\n";
+
+  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "summary.md", md.str()));
+  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "summary.tex", tex.str()));
+  return io::writeFileAtomic(dir / "timing.md", tm.str());
+}
+
+}  // namespace orfield::pipeline
