@@ -89,7 +89,7 @@ core::Expected<FrameSelection> FrameSelection::parse(const std::string& text) {
   if (parts.size() > 3) return core::invalidArgument("--frames '" + text + "': expected A:B:STEP");
   auto read = [&](std::size_t i, std::int64_t* out) -> core::Status {
     if (i >= parts.size() || parts[i].empty()) return core::Status::ok();
-    auto v = parseInt(parts[i], "--frames");
+    auto v = parseInt(parts[i], "--frames '" + text + "'");
     if (!v) return v.status();
     *out = v.value();
     return core::Status::ok();

@@ -49,3 +49,15 @@ parameters:
     min: 1.0
     max: 1000.0
     description: Length of the future attached as ground truth [m].
+  full_observation_scans:
+    type: int
+    default: 0
+    min: 0
+    max: 20
+    description: Simulated scans before and after each frame aggregated into the ground truth's full observation (for the oracle fields Di', Gr'); 0 = none. Each costs one LiDAR simulation.
+  full_observation_step:
+    type: int
+    default: 5
+    min: 1
+    max: 100
+    description: Route poses between those scans.

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "orfield/observe/observer.hpp"
 #include "orfield/plugin/register.hpp"
 #include "orfield/sim/sim_config.hpp"
 
@@ -24,6 +25,8 @@ struct Params {
   double max_steer_deg = 35.0;
   bool ground_truth = true;
   double future_length_m = 60.0;
+  int full_observation_scans = 0;  // scans before and after the frame in the full observation
+  int full_observation_step = 5;   // route poses between them
 
   Status validate() const {
     if (!(lookahead_m > 0))
@@ -52,6 +55,8 @@ class SimDriver : public orfield::plugin::Driver {
     params_.max_steer_deg = p["max_steer_deg"].as<double>();
     params_.ground_truth = p["ground_truth"].as<bool>();
     params_.future_length_m = p["future_length_m"].as<double>();
+    params_.full_observation_scans = p["full_observation_scans"].as<int>();
+    params_.full_observation_step = p["full_observation_step"].as<int>();
     logger_ = context.logger;
     ORFIELD_RETURN_IF_ERROR(params_.validate());
     if (!params_.config.empty()) {
@@ -121,10 +126,33 @@ class SimDriver : public orfield::plugin::Driver {
         len += (q - gt.future_ego.points.back()).norm();
         gt.future_ego.points.push_back(q);
       }
+      if (params_.full_observation_scans > 0) gt.full_observation = fullObservation(*frame);
       frame->ground_truth = std::move(gt);
     }
     ++frame_;
     return Status::ok();
+  }
+
+  // The oracles' full observation: scans simulated at the route poses before and after this one
+  // (every full_observation_step poses), aggregated into this frame's sensor frame.
+  orfield::core::PointCloud fullObservation(const orfield::core::Frame& current) const {
+    std::vector<orfield::core::Frame> others;
+    const long long n = params_.full_observation_scans, step = params_.full_observation_step;
+    const long long last = static_cast<long long>(route_.poses.size()) - 1;
+    for (long long k = -n; k <= n; ++k) {
+      const long long i = static_cast<long long>(progress_) + k * step;
+      if (k == 0 || i < 0 || i > last) continue;
+      const orfield::core::Pose3 sensor =
+          sim::sensorPose(*town_, route_.poses[static_cast<std::size_t>(i)],
+                          cfg_.lidar.mount_height_m);
+      orfield::core::Frame f;
+      f.pose = origin_.inverse() * sensor;
+      f.cloud = lidar_->scan(sensor, static_cast<std::uint64_t>(i) * 7919u + cfg_.seed);
+      others.push_back(std::move(f));
+    }
+    std::vector<const orfield::core::Frame*> ptrs;
+    for (const auto& f : others) ptrs.push_back(&f);
+    return orfield::observe::aggregateScans(current, ptrs);
   }
 
   // Pure pursuit on the commanded path for one 0.1 s step, at the route's speed profile.

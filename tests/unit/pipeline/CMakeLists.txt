@@ -1,1 +1,3 @@
 orfield_add_test(pipeline_test SOURCES atomic_file_test.cpp run_folder_test.cpp)
+orfield_add_test(ablation_test SOURCES ablation_test.cpp)
+orfield_add_test(robustness_test SOURCES robustness_test.cpp)

@@ -1,0 +1,44 @@
+# The paper's ablation table (Table "ablations": Mo., Di., Di.', Gr., Gr.', Ne., IOr. with
+# Field-RRT*; FS-DOr., DOr. and DOr. with Field-Bezier once the DeepOrField plugins exist) on a
+# simulated sequence: the suburban town, 400 frames, with a full observation (3 scans before and
+# after each frame, every 5th route pose) for the oracle fields Di.' and Gr.'.
+# `orfield ablate configs/ablation/paper.yaml` (about 5 min on 2 cores, most of it simulating the
+# full-observation scans, which every frame needs even when --frames skips it).
+name: paper
+description: The paper's ablation columns that exist so far, on a simulated suburban sequence.
+seed: 11
+driver:
+  plugin: sim
+  config: ../sim/suburban.yaml
+  seed: 11
+  frames: 400
+  full_observation_scans: 3
+  full_observation_step: 5
+observation:
+  free_space: labels
+  route_alignment: causal
+evaluation:
+  metrics: paper
+  time_budget_ms: 200
+  viz_every: 100
+  viz_max_frames: 4
+fields:
+  Di:    {plugin: dijkstra, observation: partial}
+  Di.':  {plugin: dijkstra, observation: full}
+  Gr:    {plugin: gradient, observation: partial}
+  Gr.':  {plugin: gradient, observation: full}
+  Ne:    {plugin: nearest}
+  IOr:   {plugin: initial}
+planners:
+  Mo:  {plugin: rrt_star}
+  RRT: {plugin: field_rrt_star, profile: authors_code}
+  Bez: {plugin: field_bezier}
+ablation:
+  - [none, Mo]
+  - [Di, RRT]
+  - [Di.', RRT]
+  - [Gr, RRT]
+  - [Gr.', RRT]
+  - [Ne, RRT]
+  - [IOr, RRT]
+  - [IOr, Bez]

@@ -1,0 +1,271 @@
+// The ablation runner end to end on a small simulated town: rows per frame and pair, resuming a
+// killed run without lost or duplicated rows, shards merged back into the single run, and the
+// bad inputs (no ground truth, a failing pair, unknown --only names).
+#include "orfield/pipeline/ablation.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "orfield/log/logging.hpp"
+#include "orfield/pipeline/merge.hpp"
+#include "orfield/pipeline/result_record.hpp"
+
+namespace orfield::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// results.csv without the timing and message columns (times differ between runs).
+std::vector<std::string> resultColumns(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const std::string& l : lines(dir / "results.csv")) {
+    std::stringstream ss(l);
+    std::string cell, kept;
+    for (int c = 0; c < 14 && std::getline(ss, cell, ','); ++c) kept += cell + ",";
+    out.push_back(kept);
+  }
+  return out;
+}
+
+class AblationTest : public ::testing::Test {
+ protected:
+  AblationTest()
+      : logger_(log::makeLogger("test", spdlog::level::off)), host_(logger_) {
+    host_.setSearchPaths({ORFIELD_PLUGIN_BUILD_DIR});
+    root_ = fs::path(::testing::TempDir()) /
+            ("orfield_ablation_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  ~AblationTest() override { fs::remove_all(root_); }
+
+  config::Experiment load(const std::string& text) {
+    const fs::path file = root_ / "experiment.yaml";
+    std::ofstream(file) << text;
+    auto e = config::loadExperiment(file, host_);
+    EXPECT_TRUE(e.hasValue()) << e.status().message();
+    return e.value();
+  }
+
+  core::Expected<AblationSummary> run(const config::Experiment& e, const std::string& out,
+                                      AblationOptions options = {}) {
+    options.out_dir = root_ / out;
+    options.progress = false;
+    fs::create_directories(options.out_dir);
+    return runAblation(e, host_, options, logger_);
+  }
+
+  static constexpr const char* kSmall =
+      "name: small\nseed: 3\n"
+      "driver: {plugin: sim, seed: 5, frames: 8}\n"
+      "observation: {free_space: labels}\n"
+      "fields:\n  Ne: {plugin: nearest}\n  IOr: {plugin: initial}\n"
+      "planners:\n  Bez: {plugin: field_bezier}\n  RRT: {plugin: field_rrt_star, iterations: 200}\n"
+      "ablation: [[Ne, Bez], [IOr, Bez], [IOr, RRT]]\n";
+
+  std::shared_ptr<spdlog::logger> logger_;
+  plugin::PluginHost host_;
+  fs::path root_;
+};
+
+TEST(FrameSelectionTest, ParsesRangesAndRejectsBadText) {
+  auto s = FrameSelection::parse("10:40:10");
+  ASSERT_TRUE(s.hasValue());
+  EXPECT_TRUE(s->contains(10));
+  EXPECT_TRUE(s->contains(30));
+  EXPECT_FALSE(s->contains(40));
+  EXPECT_FALSE(s->contains(15));
+  EXPECT_FALSE(s->contains(0));
+  auto every5 = FrameSelection::parse("::5");
+  ASSERT_TRUE(every5.hasValue());
+  EXPECT_TRUE(every5->contains(100000));
+  EXPECT_FALSE(every5->contains(3));
+  for (const char* bad : {"a:b", "5:5", "0:10:0", "1:2:3:4", "-1:"}) {
+    auto r = FrameSelection::parse(bad);
+    ASSERT_FALSE(r.hasValue()) << bad;
+    EXPECT_NE(r.status().message().find(bad), std::string::npos) << r.status().message();
+  }
+}
+
+TEST(ShardTest, ParsesIndexOfCount) {
+  auto s = Shard::parse("1/4");
+  ASSERT_TRUE(s.hasValue());
+  EXPECT_EQ(s->index, 1);
+  EXPECT_EQ(s->count, 4);
+  EXPECT_FALSE(Shard::parse("4/4").hasValue());
+  EXPECT_FALSE(Shard::parse("x").hasValue());
+  EXPECT_FALSE(Shard::parse("0/0").hasValue());
+}
+
+TEST(ResultRecordTest, JsonRoundTripKeepsEveryField) {
+  ResultRecord r;
+  r.sequence = "08";
+  r.frame = 12;
+  r.pair = 2;
+  r.field = "Di.'";
+  r.planner = "RRT";
+  r.category = "turn_left";
+  r.status = "exact_solution";
+  r.message = "note, with \"quotes\"";
+  r.paper[0] = {true, "", 0.5, 1.25, 1.0, 0.75};
+  r.arc_length[1].skip_reason = "ground truth 6.1 m is shorter than R = 20 m";
+  r.times.plan_ms = 2.5;
+  r.ego_in_map = {1.0, 2.0, 0.5};
+  r.path.points = {{0, 0}, {1.5, 0.25}};
+  auto back = fromJsonLine(toJsonLine(r));
+  ASSERT_TRUE(back.hasValue()) << back.status().message();
+  EXPECT_EQ(back->field, "Di.'");
+  EXPECT_EQ(back->message, r.message);
+  EXPECT_TRUE(back->paper[0].evaluated);
+  EXPECT_DOUBLE_EQ(back->paper[0].fde_m, 1.25);
+  EXPECT_FALSE(back->arc_length[1].evaluated);
+  EXPECT_EQ(back->arc_length[1].skip_reason, r.arc_length[1].skip_reason);
+  EXPECT_DOUBLE_EQ(back->times.plan_ms, 2.5);
+  ASSERT_EQ(back->path.size(), 2u);
+  EXPECT_DOUBLE_EQ(back->path.points[1].y(), 0.25);
+  EXPECT_FALSE(fromJsonLine("{\"sequence\": \"08\", \"fra").hasValue());
+}
+
+TEST(ResultRecordTest, CsvHasTheDocumentedColumnsInOrder) {
+  EXPECT_EQ(csvHeader().rfind("sequence,frame,field,planner,category,status,ade_10m,fde_10m,"
+                              "hitrate_10m,coverage_10m,ade_20m,fde_20m,hitrate_20m,coverage_20m,",
+                              0),
+            0u);
+}
+
+TEST_F(AblationTest, WritesOneRowPerFrameAndPairAndTheSummaries) {
+  const config::Experiment e = load(kSmall);
+  auto s = run(e, "single");
+  ASSERT_TRUE(s.hasValue()) << s.status().message();
+  EXPECT_EQ(s->frames_evaluated, 8);
+  EXPECT_EQ(s->rows, 24);
+  EXPECT_EQ(s->failed_rows, 0);
+  const auto csv = lines(root_ / "single" / "results.csv");
+  ASSERT_EQ(csv.size(), 25u);
+  EXPECT_EQ(csv[1].rfind("00,0,Ne,Bez,", 0), 0u) << csv[1];
+  for (const char* f : {"summary.md", "summary.tex", "timing.md", "metrics.jsonl", "run.json",
+                        "config.yaml", "viz/fused_00.png"}) {
+    EXPECT_TRUE(fs::exists(root_ / "single" / f)) << f;
+  }
+  std::ifstream md(root_ / "single" / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("| sequence | Ne/Bez | IOr/Bez | IOr/RRT |"), std::string::npos) << text;
+  EXPECT_NE(text.find("## Fused trajectories"), std::string::npos);
+}
+
+TEST_F(AblationTest, AKilledRunResumesWithoutLostOrDuplicatedRows) {
+  const config::Experiment e = load(kSmall);
+  ASSERT_TRUE(run(e, "single").hasValue());
+  // A run killed inside frame 5: frames 0-4 complete, two rows of frame 5, half a line.
+  fs::create_directories(root_ / "killed");
+  const auto all = lines(root_ / "single" / "metrics.jsonl");
+  ASSERT_EQ(all.size(), 24u);
+  {
+    std::ofstream out(root_ / "killed" / "metrics.jsonl");
+    for (int i = 0; i < 17; ++i) out << all[i] << "\n";
+    out << all[17].substr(0, all[17].size() / 2);
+  }
+  auto s = run(e, "killed");
+  ASSERT_TRUE(s.hasValue()) << s.status().message();
+  EXPECT_EQ(s->frames_resumed, 5);
+  EXPECT_EQ(s->frames_evaluated, 3);
+  EXPECT_EQ(s->dropped_partial_lines, 1);
+  EXPECT_EQ(s->rows, 24);
+  EXPECT_EQ(resultColumns(root_ / "killed"), resultColumns(root_ / "single"));
+}
+
+TEST_F(AblationTest, ShardsMergeIntoTheSingleRun) {
+  const config::Experiment e = load(kSmall);
+  ASSERT_TRUE(run(e, "single").hasValue());
+  for (int i = 0; i < 3; ++i) {
+    AblationOptions o;
+    o.shard = {i, 3};
+    auto s = run(e, "shard" + std::to_string(i), o);
+    ASSERT_TRUE(s.hasValue()) << s.status().message();
+    EXPECT_GT(s->rows, 0);
+    EXPECT_LT(s->rows, 24);
+  }
+  fs::create_directories(root_ / "merged");
+  auto m = mergeRuns({root_ / "shard0", root_ / "shard1", root_ / "shard2"}, root_ / "merged",
+                     logger_);
+  ASSERT_TRUE(m.hasValue()) << m.status().message();
+  EXPECT_EQ(m->rows, 24u);
+  EXPECT_EQ(m->duplicates, 0u);
+  EXPECT_EQ(resultColumns(root_ / "merged"), resultColumns(root_ / "single"));
+  EXPECT_TRUE(fs::exists(root_ / "merged" / "summary.md"));
+}
+
+TEST_F(AblationTest, MergeRefusesFoldersOfDifferentAblations) {
+  const config::Experiment a = load(kSmall);
+  AblationOptions o;
+  o.frames = FrameSelection::parse("0:2").value();
+  ASSERT_TRUE(run(a, "a", o).hasValue());
+  o.only = {"Bez"};
+  ASSERT_TRUE(run(a, "b", o).hasValue());
+  fs::create_directories(root_ / "merged");
+  auto m = mergeRuns({root_ / "a", root_ / "b"}, root_ / "merged", logger_);
+  ASSERT_FALSE(m.hasValue());
+  EXPECT_NE(m.status().message().find("different ablation"), std::string::npos);
+}
+
+TEST_F(AblationTest, ADriverWithoutGroundTruthIsAClearErrorWhenMetricsAreAsked) {
+  std::string text = kSmall;
+  text.replace(text.find("frames: 8}"), 10, "frames: 3, ground_truth: false}");
+  const config::Experiment e = load(text);
+  auto s = run(e, "nogt");
+  ASSERT_FALSE(s.hasValue());
+  EXPECT_NE(s.status().message().find("no ground truth"), std::string::npos)
+      << s.status().message();
+  EXPECT_NE(s.status().message().find("evaluation: {metrics: none}"), std::string::npos);
+  const config::Experiment none = load(text + "evaluation: {metrics: none}\n");
+  auto ok = run(none, "none");
+  ASSERT_TRUE(ok.hasValue()) << ok.status().message();
+  EXPECT_EQ(ok->rows, 9);
+}
+
+TEST_F(AblationTest, AFailingPairIsARowMarkedFailedAndTheRunGoesOn) {
+  // Field-Bezier needs a field: with `none` every call fails with a Status.
+  std::string text = kSmall;
+  text.replace(text.find("ablation:"), std::string::npos,
+               "ablation: [[none, Bez], [IOr, Bez]]\n");
+  const config::Experiment e = load(text);
+  auto s = run(e, "failing");
+  ASSERT_TRUE(s.hasValue()) << s.status().message();
+  EXPECT_EQ(s->rows, 16);
+  EXPECT_EQ(s->failed_rows, 8);
+  const auto csv = lines(root_ / "failing" / "results.csv");
+  EXPECT_NE(csv[1].find(",none,Bez,"), std::string::npos);
+  EXPECT_NE(csv[1].find(",failed,"), std::string::npos) << csv[1];
+  std::ifstream md(root_ / "failing" / "summary.md");
+  const std::string text_md((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text_md.find("Failed rows (a plugin returned an error; no metrics): 8"),
+            std::string::npos);
+}
+
+TEST_F(AblationTest, OnlyNamesThatMatchNothingAreRejected) {
+  const config::Experiment e = load(kSmall);
+  auto pairs = selectPairs(e, {"IOr"});
+  ASSERT_TRUE(pairs.hasValue());
+  EXPECT_EQ(pairs->size(), 2u);
+  auto method = selectPairs(e, {"IOr/RRT"});
+  ASSERT_TRUE(method.hasValue());
+  EXPECT_EQ(method->size(), 1u);
+  auto bad = selectPairs(e, {"Gr"});
+  ASSERT_FALSE(bad.hasValue());
+  EXPECT_NE(bad.status().message().find("'Gr'"), std::string::npos);
+  EXPECT_NE(bad.status().message().find("Ne/Bez"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace orfield::pipeline
