@@ -14,7 +14,7 @@ void setup(CLI::App& app, GlobalOptions& options) {
   cmd->add_option("DIR", *dirs, "Run folders of one ablation")->required()->expected(1, -1);
   cmd->add_option("--out", *out, "Merged run folder (created)")->required();
   cmd->footer(
-      "Example:\n"
+      "Examples:\n"
       "  for i in 0 1 2 3; do orfield ablate CONFIG --out runs/s$i --shard $i/4; done\n"
       "  orfield merge runs/s0 runs/s1 runs/s2 runs/s3 --out runs/all\n"
       "The merged rows equal those of the same run in one piece (times aside).");

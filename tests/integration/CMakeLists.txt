@@ -12,6 +12,10 @@ add_test(NAME cli.run_writes_a_run_folder
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" run "${_cli}")
 add_test(NAME cli.help_shows_worked_examples
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" help "${_cli}")
+add_test(NAME cli.ablate_writes_results_and_resumes
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ablate "${_cli}")
+add_test(NAME cli.ablate_rejects_bad_input_with_clear_errors
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ablate_bad_input "${_cli}")
 add_test(NAME build.no_march_native_in_compile_commands
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" no_march_native
                  "${PROJECT_BINARY_DIR}/compile_commands.json")
@@ -19,4 +23,5 @@ set_tests_properties(
   cli.plugins_list_shows_template_with_library_path cli.plugins_info_prints_schema_and_defaults
   cli.config_validate_rejects_misspelled_key_with_its_path cli.shipped_configs_validate
   cli.run_writes_a_run_folder cli.help_shows_worked_examples build.no_march_native_in_compile_commands
+  cli.ablate_writes_results_and_resumes cli.ablate_rejects_bad_input_with_clear_errors
   PROPERTIES WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

@@ -50,11 +50,38 @@ case "$case_name" in
     expect "$(cat "$tmp/runs/latest/results.csv")" "planner,Straight,template,exact_solution,41,20"
     ;;
   help)
-    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run"; do
+    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run" "ablate" "merge"; do
       # shellcheck disable=SC2086
       out=$("$cli" $sub --help) || fail "--help of '$sub' exited $?"
       expect "$out" "Examples:"
     done
+    ;;
+  ablate)
+    out=$("$cli" ablate configs/ablation/demo.yaml --frames 0:30:10 --out "$tmp/run" --no-progress \
+          --log-level warn) || fail "ablate exited $?"
+    expect "$out" "frames evaluated: 3"
+    for f in results.csv metrics.jsonl summary.md summary.tex timing.md config.yaml viz/fused_00.png; do
+      [ -s "$tmp/run/$f" ] || fail "missing $f in the run folder"
+    done
+    expect "$(head -1 "$tmp/run/results.csv")" "sequence,frame,field,planner,category,status,ade_10m"
+    [ "$(wc -l < "$tmp/run/results.csv")" -eq 31 ] || fail "expected 30 rows (3 frames x 10 pairs)"
+    expect "$(cat "$tmp/run/summary.md")" "| sequence | Mo | Di/RRT |"
+    # Again with the same --out: everything is resumed, nothing duplicated.
+    out=$("$cli" ablate configs/ablation/demo.yaml --frames 0:30:10 --out "$tmp/run" --no-progress \
+          --log-level warn) || fail "resume exited $?"
+    expect "$out" "frames evaluated: 0 (resumed: 3), rows: 30"
+    ;;
+  ablate_bad_input)
+    printf 'driver: {plugin: sim, frames: 2}\nfields:\n  Ne: {plugin: nearest}\nplanners:\n  Bez: {plugin: field_bezier}\nablation: [[Nee, Bez]]\n' > "$tmp/bad.yaml"
+    out=$("$cli" ablate "$tmp/bad.yaml" --out "$tmp/r" 2>&1) && fail "a missing field id must fail"
+    expect "$out" "field id 'Nee' is not defined under fields:"
+    out=$("$cli" ablate configs/ablation/demo.yaml --only Nope --out "$tmp/r2" 2>&1) && fail "--only Nope must fail"
+    expect "$out" "--only 'Nope' matches no field id, planner id or method"
+    [ ! -e "$tmp/r2" ] || fail "a refused run must not create its folder"
+    out=$("$cli" ablate configs/ablation/demo.yaml --frames 5:2 --out "$tmp/r3" 2>&1) && fail "--frames 5:2 must fail"
+    expect "$out" "--frames '5:2'"
+    out=$("$cli" merge "$tmp" --out "$tmp/m" 2>&1) && fail "merging a non-run folder must fail"
+    expect "$out" "run.json: missing"
     ;;
   no_march_native)
     [ -f "$cli" ] || fail "no $cli"
