@@ -21,6 +21,8 @@ town:
   diagonal_probability: 0.1
   curve_probability: 0.3
   curve_bulge_m: 10.0
+  roundabouts: 1                # an inner junction becomes a one-way ring
+  roundabout_radius_m: 13.0
   setback_min_m: 0.3
   setback_max_m: 1.5
   building_gap_probability: 0.12

@@ -21,6 +21,8 @@ town:
   diagonal_probability: 0.1
   curve_probability: 0.3
   curve_bulge_m: 15.0
+  roundabouts: 1
+  roundabout_radius_m: 18.0
   setback_min_m: 5.0
   setback_max_m: 10.0
   building_gap_probability: 0.6

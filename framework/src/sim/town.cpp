@@ -50,6 +50,10 @@ core::Status TownParams::validate() const {
     return outOfRange("lanes_min", lanes_min, "[1, 3] (lanes per direction)");
   if (lanes_max < lanes_min || lanes_max > 3)
     return outOfRange("lanes_max", lanes_max, "[lanes_min, 3]");
+  if (roundabouts < 0 || roundabouts > 8)
+    return outOfRange("roundabouts", roundabouts, "[0, 8]");
+  if (!(roundabout_radius_m >= 8.0 && roundabout_radius_m <= block_m / 3.0))
+    return outOfRange("roundabout_radius_m", roundabout_radius_m, "[8, block_m/3]");
   for (auto [k, v] : {std::pair{"oneway_probability", oneway_probability},
                       {"parking_probability", parking_probability},
                       {"edge_drop_probability", edge_drop_probability},
@@ -108,6 +112,7 @@ core::Expected<TownParams> townParamsFromYaml(const YAML::Node& node, const std:
       {"diagonal_probability", &p.diagonal_probability},
       {"curve_probability", &p.curve_probability},
       {"curve_bulge_m", &p.curve_bulge_m},
+      {"roundabout_radius_m", &p.roundabout_radius_m},
       {"setback_min_m", &p.setback_min_m},
       {"setback_max_m", &p.setback_max_m},
       {"building_gap_probability", &p.building_gap_probability},
@@ -121,7 +126,8 @@ core::Expected<TownParams> townParamsFromYaml(const YAML::Node& node, const std:
       {"slope_percent", &p.slope_percent},
       {"grass_fraction", &p.grass_fraction},
       {"ground_cell_m", &p.ground_cell_m}};
-  std::map<std::string, int*> ints = {{"lanes_min", &p.lanes_min}, {"lanes_max", &p.lanes_max}};
+  std::map<std::string, int*> ints = {
+      {"lanes_min", &p.lanes_min}, {"lanes_max", &p.lanes_max}, {"roundabouts", &p.roundabouts}};
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     try {
@@ -268,6 +274,43 @@ core::Expected<Town> buildTown(const TownParams& params, std::uint64_t seed) {
     degree.push_back(0);
     edges.push_back({a, town.junctions.size() - 1, true});
   }
+  const std::size_t dead_end = town.junctions.size() - 1;
+  // Roundabouts: an inner junction with three or more roads becomes a one-way ring; each road
+  // now ends at its entry point on the ring, and ring arcs join consecutive entries (CCW, as
+  // right-hand traffic drives them).
+  struct Ring {
+    Eigen::Vector2d centre;
+    std::vector<std::pair<double, std::size_t>> entries;  // (angle, junction)
+  };
+  std::vector<Ring> rings;
+  if (params.roundabouts > 0) {  // (no random draws otherwise: towns without rings stay as they were)
+    std::vector<std::size_t> eligible;
+    for (int j = 1; j + 1 < n; ++j) {
+      for (int i = 1; i + 1 < n; ++i) {
+        if (id(i, j) != id(n / 2, n / 2) && degree[id(i, j)] >= 3) eligible.push_back(id(i, j));
+      }
+    }
+    std::shuffle(eligible.begin(), eligible.end(), rng);
+    std::vector<bool> blocked(town.junctions.size(), false);
+    for (std::size_t c : eligible) {
+      if (static_cast<int>(rings.size()) >= params.roundabouts) break;
+      if (blocked[c]) continue;
+      Ring ring{town.junctions[c], {}};
+      for (auto& e : edges) {
+        if (!e.keep || (e.a != c && e.b != c)) continue;
+        const std::size_t other = e.a == c ? e.b : e.a;
+        blocked[other] = true;  // no ring next to a ring
+        const Eigen::Vector2d dir = (town.junctions[other] - ring.centre).normalized();
+        town.junctions.push_back(ring.centre + params.roundabout_radius_m * dir);
+        const std::size_t entry = town.junctions.size() - 1;
+        (e.a == c ? e.a : e.b) = entry;
+        ring.entries.emplace_back(std::atan2(dir.y(), dir.x()), entry);
+      }
+      std::sort(ring.entries.begin(), ring.entries.end());
+      rings.push_back(std::move(ring));
+    }
+  }
+  auto special = [&](std::size_t k) { return k >= static_cast<std::size_t>(n * n); };
   // Roads with lanes, curves and parking.
   for (const auto& e : edges) {
     if (!e.keep) continue;
@@ -279,7 +322,7 @@ core::Expected<Town> buildTown(const TownParams& params, std::uint64_t seed) {
     const Eigen::Vector2d nrm(-d.y() / d.norm(), d.x() / d.norm());
     const bool border_edge = std::abs(pa.x()) > half - 1 && std::abs(pb.x() - pa.x()) < 1;
     double bulge = 0.0;
-    if (!border_edge && e.b < n * n && u01(rng) < params.curve_probability) {
+    if (!border_edge && !special(e.a) && !special(e.b) && u01(rng) < params.curve_probability) {
       bulge = uni(-params.curve_bulge_m, params.curve_bulge_m);
     }
     const Eigen::Vector2d ctrl = 0.5 * (pa + pb) + nrm * 2.0 * bulge;
@@ -292,11 +335,30 @@ core::Expected<Town> buildTown(const TownParams& params, std::uint64_t seed) {
         params.lanes_min + static_cast<int>(u01(rng) * (params.lanes_max - params.lanes_min + 1));
     r.lanes_forward = std::min(lanes, params.lanes_max);
     r.lanes_backward = u01(rng) < params.oneway_probability ? 0 : r.lanes_forward;
-    if (e.b >= static_cast<std::size_t>(n * n))
-      r.lanes_backward = r.lanes_forward;  // dead end: two-way
+    if (e.b == dead_end) r.lanes_backward = r.lanes_forward;  // dead end: two-way
     r.parking_left = u01(rng) < params.parking_probability;
     r.parking_right = u01(rng) < params.parking_probability;
     town.roads.push_back(std::move(r));
+  }
+  for (const Ring& ring : rings) {
+    for (std::size_t k = 0; k < ring.entries.size(); ++k) {
+      const auto [a0, from] = ring.entries[k];
+      const auto [a1_raw, to] = ring.entries[(k + 1) % ring.entries.size()];
+      const double a1 = a1_raw <= a0 ? a1_raw + 2.0 * M_PI : a1_raw;
+      TownRoad r;
+      r.from = from;
+      r.to = to;
+      const int samples =
+          std::max(4, static_cast<int>(params.roundabout_radius_m * (a1 - a0) / 2.0));
+      for (int i = 0; i <= samples; ++i) {
+        const double a = a0 + (a1 - a0) * i / samples;
+        r.centreline.points.push_back(ring.centre + params.roundabout_radius_m *
+                                                        Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+      r.lanes_forward = 2;  // a wide one-way ring
+      r.lanes_backward = 0;
+      town.roads.push_back(std::move(r));
+    }
   }
   // Ground raster: road, parking, sidewalk, terrain.
   const double cell = params.ground_cell_m;

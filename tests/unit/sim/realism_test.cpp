@@ -36,6 +36,7 @@ TEST(Realism, SimulatedHdl64eScansMatchKitti00WithinTolerances) {
   cfg->town.parked_car_probability = 0.85;
   cfg->town.building_gap_probability = 0.05;
   cfg->town.tree_spacing_m = 12.0;
+  cfg->town.roundabouts = 0;  // a straight-street scene, as KITTI 00 frames 0-5
   auto town = buildTown(cfg->town, cfg->seed);
   ASSERT_TRUE(town);
   auto route = planEgoRoute(*town, cfg->ego, cfg->seed);

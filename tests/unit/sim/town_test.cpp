@@ -91,3 +91,58 @@ TEST(Town, RoadGraphHasOneWayPerRoadWithLanes) {
 }
 
 }  // namespace
+
+namespace orfield::sim {
+namespace {
+
+TEST(Town, ARoundaboutIsAOneWayRingOfRoadAroundAnIsland) {
+  TownParams p = small();
+  p.size_m = 240.0;
+  p.block_m = 60.0;
+  p.edge_drop_probability = 0.0;  // every inner junction is an X: always eligible
+  p.roundabouts = 1;
+  p.roundabout_radius_m = 12.0;
+  auto town = buildTown(p, 4);
+  ASSERT_TRUE(town.hasValue()) << town.status().message();
+  // The ring: one-way roads whose points all lie on one circle of the radius.
+  std::vector<const TownRoad*> ring;
+  for (const TownRoad& r : town->roads) {
+    if (r.lanes_backward != 0 || r.centreline.size() < 3) continue;
+    const Eigen::Vector2d a = r.centreline.points.front(), b = r.centreline.points.back();
+    const Eigen::Vector2d m = r.centreline.points[r.centreline.size() / 2];
+    // centre of the circle through a, m, b
+    const Eigen::Vector2d ab = b - a, am = m - a;
+    const double d = 2.0 * (ab.x() * am.y() - ab.y() * am.x());
+    if (std::abs(d) < 1e-9) continue;
+    const Eigen::Vector2d c =
+        a + Eigen::Vector2d(am.y() * ab.squaredNorm() - ab.y() * am.squaredNorm(),
+                            ab.x() * am.squaredNorm() - am.x() * ab.squaredNorm()) /
+                d;
+    if (std::abs((a - c).norm() - 12.0) < 0.05) ring.push_back(&r);
+  }
+  ASSERT_EQ(ring.size(), 4u);  // an X junction: four arcs between four entries
+  // Counter-clockwise: the cross product of (point - centre) and the direction is positive.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const TownRoad* r : ring) centre += r->centreline.points.front() / 4.0;
+  for (const TownRoad* r : ring) {
+    const Eigen::Vector2d p0 = r->centreline.points[0], p1 = r->centreline.points[1];
+    const Eigen::Vector2d rel = p0 - centre, dir = p1 - p0;
+    EXPECT_GT(rel.x() * dir.y() - rel.y() * dir.x(), 0.0);
+  }
+  // On the ring is road, in the island's middle is not.
+  const Eigen::Vector2d on = ring[0]->centreline.points[ring[0]->centreline.size() / 2];
+  EXPECT_TRUE(town->drivable(on.x(), on.y()));
+  EXPECT_FALSE(town->drivable(centre.x(), centre.y()));
+}
+
+TEST(Town, RejectsARoundaboutTooLargeForItsBlock) {
+  TownParams p = small();
+  p.roundabouts = 1;
+  p.roundabout_radius_m = p.block_m;  // > block_m / 3
+  auto town = buildTown(p, 4);
+  ASSERT_FALSE(town.hasValue());
+  EXPECT_NE(town.status().message().find("roundabout_radius_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace orfield::sim

@@ -1,5 +1,5 @@
 // Procedural town: a seeded road graph (grid with jitter, curved edges, T/X/Y junctions, dead
-// ends) with lanes, parking lanes, sidewalks behind curbs, buildings, trees, poles, fences and
+// ends, roundabouts) with lanes, parking lanes, sidewalks behind curbs, buildings, trees, poles, fences and
 // parked cars, as a labelled triangle mesh in the local ENU map frame [m]. Labels are SemanticKITTI
 // ids (road 40, parking 44, sidewalk 48, building 50, fence 51, vegetation 70, trunk 71,
 // terrain 72, pole 80, car 10).
@@ -41,6 +41,8 @@ struct TownParams {
   double diagonal_probability = 0.1;    // extra diagonal edges (Y junctions)
   double curve_probability = 0.3;       // edges bent into a curve
   double curve_bulge_m = 12.0;
+  int roundabouts = 0;                // inner X/T junctions replaced by a one-way ring (CCW)
+  double roundabout_radius_m = 14.0;  // ring centreline radius [m], <= block_m / 3
   double setback_min_m = 0.5;
   double setback_max_m = 2.0;
   double building_gap_probability = 0.15;  // gap (driveway) after a building
