@@ -138,7 +138,9 @@ TEST_P(DriverConformance, FrameCountIsUnknownOrWhatItStreams) {
   const std::int64_t count = driver->frameCount();
   core::Status last;
   const auto frames = stream(*driver, &last);
-  if (count >= 0) EXPECT_EQ(count, static_cast<std::int64_t>(frames.size()));
+  if (count >= 0) {
+    EXPECT_EQ(count, static_cast<std::int64_t>(frames.size()));
+  }
 }
 
 TEST_P(DriverConformance, SameParametersStreamTheSameFrames) {
