@@ -107,6 +107,11 @@ void runPlanner(benchmark::State& state, const std::string& type, const YAML::No
 }
 
 void fieldBezier(benchmark::State& state) { runPlanner(state, "field_bezier", {}); }
+void fieldBezierNoDebug(benchmark::State& state) {
+  YAML::Node p;
+  p["record_candidates"] = false;
+  runPlanner(state, "field_bezier", p);
+}
 
 void fieldRrtStar(benchmark::State& state, const char* profile) {
   YAML::Node p;
@@ -134,6 +139,9 @@ void uniformFilter15(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(fieldBezier)->Name("field_bezier/400x400")->Unit(benchmark::kMillisecond);
+BENCHMARK(fieldBezierNoDebug)
+    ->Name("field_bezier/400x400/no_candidates")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(fieldRrtStar, paper_kitti, "paper_kitti")
     ->Name("field_rrt_star/paper_kitti/400x400")
     ->Unit(benchmark::kMillisecond);

@@ -31,6 +31,14 @@ Eigen::Vector2f OrField::sample(const Eigen::Vector2d& p_m) const {
 
 Status OrField::validate() const {
   if (empty()) return invalidArgument("orientation field is empty (0 cells)");
+  // One pass over the contiguous vectors; the slow path below only names the bad cell.
+  constexpr float kMax2 = (1.f + 1e-4f) * (1.f + 1e-4f);
+  bool ok = true;
+  for (const Eigen::Vector2f& v : vectors().values()) {
+    const float n2 = v.squaredNorm();
+    ok &= n2 <= kMax2;  // false for NaN and inf too
+  }
+  if (ok) return Status::ok();
   const GridGeometry& g = geometry();
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
