@@ -129,6 +129,8 @@ core::Expected<std::unique_ptr<LidarSimulator>> LidarSimulator::create(const Tow
     idx[3 * i + 2] = static_cast<unsigned>(town.mesh.triangles[i].z());
   }
   rtcCommitGeometry(geom);
+  // A static scene traced ~130k times per scan: a higher-quality BVH pays for its build.
+  rtcSetSceneBuildQuality(im.scene, RTC_BUILD_QUALITY_HIGH);
   rtcAttachGeometry(im.scene, geom);
   rtcReleaseGeometry(geom);
   rtcCommitScene(im.scene);
@@ -188,12 +190,17 @@ core::PointCloud LidarSimulator::scan(const core::Pose3& sensor_pose, std::uint6
   core::PointCloud cloud;
   cloud.points.reserve(dirs->size());
   cloud.labels.reserve(dirs->size());
+  // All rays of the scan in one coherent stream (a spinning LiDAR's rays are neighbours in
+  // direction and share the origin): Embree traces them as packets, faster than one by one.
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   const float min_r = static_cast<float>(im.params.min_range_m);
-  for (const Eigen::Vector3f& d_sensor : *dirs) {
-    const Eigen::Vector3f d = rot * d_sensor;
-    RTCRayHit rh;
+  thread_local std::vector<RTCRayHit> rays;
+  rays.resize(dirs->size());
+  for (std::size_t k = 0; k < dirs->size(); ++k) {
+    const Eigen::Vector3f d = rot * (*dirs)[k];
+    RTCRayHit& rh = rays[k];
     rh.ray.org_x = org.x();
     rh.ray.org_y = org.y();
     rh.ray.org_z = org.z();
@@ -207,7 +214,13 @@ core::PointCloud LidarSimulator::scan(const core::Pose3& sensor_pose, std::uint6
     rh.ray.time = 0.f;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(im.scene, &ctx, &rh);
+  }
+  rtcIntersect1M(im.scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()),
+                 sizeof(RTCRayHit));
+  for (std::size_t k = 0; k < dirs->size(); ++k) {
+    const Eigen::Vector3f& d_sensor = (*dirs)[k];
+    const RTCRayHit& rh = rays[k];
+    const Eigen::Vector3f d(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
     if (u01(rng) < im.params.dropout) continue;
     const Eigen::Vector3f ng(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
