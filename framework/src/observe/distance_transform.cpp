@@ -66,143 +66,85 @@ struct Envelope {
   }
 };
 
+// Per-thread work buffers of the transforms below, kept between calls: a 400 x 400 grid needs a
+// few MB of them, and fresh pages of that size cost more than the transforms themselves.
+struct Scratch {
+  Envelope env;
+  std::vector<float> f, d2;
+  std::vector<int> frow, arg, last;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
 }  // namespace
 
-NearestSeed nearestSeedTransform(const core::GridGeometry& g,
-                                 const std::vector<core::CellIndex>& seeds) {
-  NearestSeed out{core::Grid<float>(g, kInf), core::Grid<std::int32_t>(g, -1)};
-  if (seeds.empty()) return out;
-  const int rows = g.rows, cols = g.cols;
-  // Extended column range so that seeds left or right of the grid still count.
-  int cmin = 0, cmax = cols - 1;
-  for (const auto& s : seeds) cmin = std::min(cmin, s.col), cmax = std::max(cmax, s.col);
-  cmin = std::max(cmin, -cols);
-  cmax = std::min(cmax, 2 * cols - 1);
-  const int ext = cmax - cmin + 1;
-
-  // Pass 1, per extended column: squared row distance from every grid row to the nearest seed
-  // of that column (seed rows may lie above or below the grid).
-  std::vector<std::vector<std::pair<int, int>>> by_col(ext);  // (row, seed id)
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    const int c = std::clamp(seeds[i].col, cmin, cmax) - cmin;
-    const int r = std::clamp(seeds[i].row, -rows, 2 * rows - 1);
-    by_col[c].push_back({r, static_cast<int>(i)});
-  }
-  std::vector<float> col_d(static_cast<std::size_t>(rows) * ext, kInf);  // [row][ext col]
-  std::vector<int> col_seed(static_cast<std::size_t>(rows) * ext, -1);
-  for (int c = 0; c < ext; ++c) {
-    auto& list = by_col[c];
-    if (list.empty()) continue;
-    std::sort(list.begin(), list.end());
-    std::size_t j = 0;
-    for (int r = 0; r < rows; ++r) {
-      while (j + 1 < list.size() &&
-             std::abs(list[j + 1].first - r) <= std::abs(list[j].first - r)) {
-        ++j;
-      }
-      const float d = static_cast<float>(list[j].first - r);
-      col_d[static_cast<std::size_t>(r) * ext + c] = d * d;
-      col_seed[static_cast<std::size_t>(r) * ext + c] = list[j].second;
-    }
-  }
-  // Pass 2, per grid row: lower envelope over the extended columns, evaluated on the grid's.
-  Envelope env;
-  std::vector<float> d2(cols);
-  std::vector<int> arg(cols);
-  for (int r = 0; r < rows; ++r) {
-    const std::size_t base = static_cast<std::size_t>(r) * ext;
-    env.run(col_d.data() + base, ext, -cmin, cols, d2.data(), arg.data());
-    float* od = out.distance.data() + static_cast<std::size_t>(r) * cols;
-    std::int32_t* on = out.nearest.data() + static_cast<std::size_t>(r) * cols;
-    for (int c = 0; c < cols; ++c) {
-      if (arg[c] < 0) continue;
-      od[c] = std::sqrt(d2[c]);
-      on[c] = col_seed[base + arg[c]];
-    }
-  }
-  return out;
-}
+// nearestSeedTransform() is defined in initial_field.cpp, next to the streaming nearest-seed rows
+// that the initial field and the nearest-segment field use directly.
 
 core::Grid<float> maskDistance(const core::Grid<std::uint8_t>& mask,
                                core::Grid<std::int32_t>* nearest) {
   const core::GridGeometry& g = mask.geometry();
   const int rows = g.rows, cols = g.cols;
+  const std::size_t n = static_cast<std::size_t>(rows) * cols;
   core::Grid<float> dist(g, kInf);
-  if (nearest) *nearest = core::Grid<std::int32_t>(g, -1);
-  // Pass 1 per column: distance to the nearest zero cell above or below (two sweeps).
-  std::vector<float> f(static_cast<std::size_t>(rows) * cols, kInf);
-  std::vector<int> frow(static_cast<std::size_t>(rows) * cols, -1);
-  const std::uint8_t* m = mask.data();
-  for (int c = 0; c < cols; ++c) {
-    int last = -1;
-    for (int r = 0; r < rows; ++r) {
-      if (m[static_cast<std::size_t>(r) * cols + c] == 0) last = r;
-      frow[static_cast<std::size_t>(r) * cols + c] = last;
+  if (nearest) {  // reuses its storage when it already has this size
+    if (nearest->geometry() == g && nearest->size() == g.cellCount()) {
+      nearest->fill(-1);
+    } else {
+      *nearest = core::Grid<std::int32_t>(g, -1);
     }
-    last = -1;
-    for (int r = rows - 1; r >= 0; --r) {
-      const std::size_t k = static_cast<std::size_t>(r) * cols + c;
-      if (m[k] == 0) last = r;
-      if (last >= 0 && (frow[k] < 0 || last - r < r - frow[k])) frow[k] = last;
+  }
+  // Pass 1 per column: the row of the nearest zero cell above or below (two sweeps, row-major
+  // order; on equal distance the one above wins).
+  Scratch& sc = scratch();
+  auto& f = sc.f;
+  auto& frow = sc.frow;
+  auto& last = sc.last;
+  f.resize(n);
+  frow.resize(n);
+  const std::uint8_t* m = mask.data();
+  last.assign(cols, -1);
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t base = static_cast<std::size_t>(r) * cols;
+    for (int c = 0; c < cols; ++c) {
+      if (m[base + c] == 0) last[c] = r;
+      frow[base + c] = last[c];
+    }
+  }
+  last.assign(cols, -1);
+  for (int r = rows - 1; r >= 0; --r) {
+    const std::size_t base = static_cast<std::size_t>(r) * cols;
+    for (int c = 0; c < cols; ++c) {
+      const std::size_t k = base + c;
+      if (m[k] == 0) last[c] = r;
+      if (last[c] >= 0 && (frow[k] < 0 || last[c] - r < r - frow[k])) frow[k] = last[c];
       if (frow[k] >= 0) {
         const float d = static_cast<float>(frow[k] - r);
         f[k] = d * d;
+      } else {
+        f[k] = kInf;
       }
     }
   }
-  Envelope env;
-  std::vector<float> d2(cols);
-  std::vector<int> arg(cols);
+  sc.d2.resize(cols);
+  sc.arg.resize(cols);
   for (int r = 0; r < rows; ++r) {
     const std::size_t base = static_cast<std::size_t>(r) * cols;
-    env.run(f.data() + base, cols, 0, cols, d2.data(), arg.data());
+    sc.env.run(f.data() + base, cols, 0, cols, sc.d2.data(), sc.arg.data());
     for (int c = 0; c < cols; ++c) {
-      if (arg[c] < 0) continue;
-      dist.data()[base + c] = std::sqrt(d2[c]);
-      if (nearest) {
-        nearest->data()[base + c] = frow[base + arg[c]] * cols + arg[c];
-      }
+      const int a = sc.arg[c];
+      if (a < 0) continue;
+      dist.data()[base + c] = std::sqrt(sc.d2[c]);
+      if (nearest) nearest->data()[base + c] = frow[base + a] * cols + a;
     }
   }
   return dist;
 }
 
-core::Grid<Eigen::Vector2f> sobel5(const core::Grid<float>& values) {
-  const int rows = values.rows(), cols = values.cols();
-  core::Grid<Eigen::Vector2f> out(values.geometry(), Eigen::Vector2f::Zero());
-  if (rows == 0 || cols == 0) return out;
-  static constexpr float kSmooth[5] = {1.f, 4.f, 6.f, 4.f, 1.f};
-  static constexpr float kDeriv[5] = {-1.f, -2.f, 0.f, 2.f, 1.f};  // d/dx at offset -2..2
-  const std::size_t n = values.size();
-  // Horizontal pass: smoothed and differentiated along columns.
-  std::vector<float> hs(n), hd(n);
-  const float* v = values.data();
-  for (int r = 0; r < rows; ++r) {
-    const float* row = v + static_cast<std::size_t>(r) * cols;
-    for (int c = 0; c < cols; ++c) {
-      float s = 0.f, d = 0.f;
-      for (int k = -2; k <= 2; ++k) {
-        const float x = row[std::clamp(c + k, 0, cols - 1)];
-        s += kSmooth[k + 2] * x;
-        d += kDeriv[k + 2] * x;
-      }
-      hs[static_cast<std::size_t>(r) * cols + c] = s;
-      hd[static_cast<std::size_t>(r) * cols + c] = d;
-    }
-  }
-  // Vertical pass: d/d_row = deriv_rows(smooth_cols), d/d_col = smooth_rows(deriv_cols).
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      float gr = 0.f, gc = 0.f;
-      for (int k = -2; k <= 2; ++k) {
-        const std::size_t idx = static_cast<std::size_t>(std::clamp(r + k, 0, rows - 1)) * cols + c;
-        gr += kDeriv[k + 2] * hs[idx];
-        gc += kSmooth[k + 2] * hd[idx];
-      }
-      out.data()[static_cast<std::size_t>(r) * cols + c] = {gr, gc};
-    }
-  }
-  return out;
-}
+// sobel5() is defined in field_builders.cpp, next to the gradient field that runs its two passes
+// on its own buffers.
 
 }  // namespace orfield::observe

@@ -1,8 +1,10 @@
 #include "orfield/observe/grid_dijkstra.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <queue>
 
 namespace orfield::observe {
 
@@ -12,11 +14,19 @@ DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
   const float inf = std::numeric_limits<float>::infinity();
   DijkstraResult out{core::Grid<float>(g, inf), core::Grid<std::int8_t>(g, -1)};
   const int rows = g.rows, cols = g.cols;
-  using Item = std::pair<float, std::int32_t>;
-  std::vector<Item> storage;
-  storage.reserve(g.cellCount() / 4);
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open(std::greater<>{},
-                                                                    std::move(storage));
+  // Min-heap of (cost, cell) packed into one 64-bit key: costs are >= 0, so their float bits
+  // order like the costs, and the key order is the (cost, cell) order. That is a total order, so
+  // the pop order, and with it every parent, does not depend on the heap. The heap lives in a
+  // per-thread buffer kept between calls.
+  thread_local std::vector<std::uint64_t> tls_open;
+  std::vector<std::uint64_t>& open = tls_open;  // one TLS look-up, not one per use
+  open.clear();
+  const auto later = std::greater<>{};
+  auto push = [&](float d, std::int32_t k) {
+    open.push_back((static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(d)) << 32) |
+                   static_cast<std::uint32_t>(k));
+    std::push_heap(open.begin(), open.end(), later);
+  };
   float* cost = out.cost.data();
   std::int8_t* parent = out.parent.data();
   const std::uint8_t* m = mask.data();
@@ -25,12 +35,15 @@ DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
     const std::int32_t k = static_cast<std::int32_t>(g.linearIndex(s));
     if (m[k] == 0 || cost[k] == 0.f) continue;
     cost[k] = 0.f;
-    open.push({0.f, k});
+    push(0.f, k);
   }
   constexpr float kDiag = 1.41421356f;
   while (!open.empty()) {
-    const auto [d, k] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), later);
+    const std::uint64_t top = open.back();
+    open.pop_back();
+    const float d = std::bit_cast<float>(static_cast<std::uint32_t>(top >> 32));
+    const std::int32_t k = static_cast<std::int32_t>(top & 0xffffffffu);
     if (d > cost[k]) continue;
     const int r = k / cols, c = k % cols;
     for (int n = 0; n < 8; ++n) {
@@ -43,7 +56,7 @@ DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
       if (nd < cost[nk]) {
         cost[nk] = nd;
         parent[nk] = static_cast<std::int8_t>((n + 4) & 7);  // the step back towards k
-        open.push({nd, nk});
+        push(nd, nk);
       }
     }
   }

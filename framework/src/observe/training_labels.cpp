@@ -43,7 +43,8 @@ core::Grid<std::int32_t> frontierClusters(const core::Grid<std::uint8_t>& free,
   const core::GridGeometry& g = free.geometry();
   std::vector<int> blind_sizes;
   const core::Grid<std::int32_t> blind_ids = labelComponents(blind, false, &blind_sizes);
-  core::Grid<std::int32_t> nearest;
+  thread_local core::Grid<std::int32_t> tls_nearest;  // storage kept between calls
+  core::Grid<std::int32_t>& nearest = tls_nearest;
   (void)maskDistance(free, &nearest);  // nearest non-free cell of every free cell
   core::Grid<std::uint8_t> frontier(g, 0);
   for (int r = 0; r < g.rows; ++r) {
@@ -89,18 +90,30 @@ struct Warp {
   bool identity() const { return theta == 0.0 && !flip; }
 };
 
-template <class T>
-core::Grid<T> warpGrid(const core::Grid<T>& in, const Warp& w, const T& fill) {
-  if (w.identity()) return in;
-  const core::GridGeometry& g = in.geometry();
-  core::Grid<T> out(g, fill);
+// For every output cell, the linear index of the source cell it takes (-1: outside the grid).
+void warpSources(const core::GridGeometry& g, const Warp& w, std::vector<std::int32_t>* src) {
+  src->resize(g.cellCount());
+  std::int32_t* out = src->data();
   for (int r = 0; r < g.rows; ++r) {
-    for (int c = 0; c < g.cols; ++c) {
-      const core::CellIndex src = g.cellOf(w.inverse(g.centreOf({r, c})));
-      if (g.contains(src)) out.at(r, c) = in.at(src);
+    for (int c = 0; c < g.cols; ++c, ++out) {
+      if (w.identity()) {
+        *out = r * g.cols + c;
+        continue;
+      }
+      const core::CellIndex s = g.cellOf(w.inverse(g.centreOf({r, c})));
+      *out = g.contains(s) ? static_cast<std::int32_t>(g.linearIndex(s)) : -1;
     }
   }
-  return out;
+}
+
+// Per-thread buffers kept between calls.
+struct Scratch {
+  std::vector<std::int32_t> warp_src;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
 }
 
 }  // namespace
@@ -117,7 +130,6 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
         "training sample: bev, free space and blind grids differ in geometry");
   }
   TrainingSample s;
-  s.bev = bev;
   s.mask = core::Grid<std::uint8_t>(g, 0);
   s.target_angle = core::Grid<float>(g, 0.f);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -162,6 +174,9 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
     warp.flip = u01(*rng) < p.p_flip;
     dropout = u01(*rng) < p.p_dropout;
   }
+  // The warp as a source cell per output cell, shared by the label field, its mask and the BEV.
+  std::vector<std::int32_t>& warp_src = scratch().warp_src;
+  warpSources(g, warp, &warp_src);
   if (!route_cells.empty()) {
     s.has_route = true;
     const Eigen::Vector2d shift_m((2.0 * u01(*rng) - 1.0) * p.shift_m,
@@ -173,33 +188,43 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
     }
     // Label field towards the target frontier, its mask, then warped like everything else.
     const GradientField label = gradientField(free, cells[target]);
-    core::Grid<Eigen::Vector2f> v =
-        warpGrid(label.field.vectors(), warp, Eigen::Vector2f(Eigen::Vector2f::Zero()));
-    core::Grid<std::uint8_t> m = warpGrid(label.supervised, warp, std::uint8_t{0});
     const Eigen::Matrix2f lin = [&] {
       Eigen::Matrix2f f = Eigen::Matrix2f::Identity();
       if (warp.flip) f(1, 1) = -1.f;
       return Eigen::Matrix2f(Eigen::Rotation2Df(static_cast<float>(warp.theta)).toRotationMatrix() *
                              f);
     }();
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      const Eigen::Vector2f t = lin * v.data()[k];
+    const Eigen::Vector2f* lv = label.field.vectors().data();
+    const std::uint8_t* lm = label.supervised.data();
+    for (std::size_t k = 0; k < warp_src.size(); ++k) {
+      const std::int32_t from = warp_src[k];
+      const Eigen::Vector2f t =
+          lin * (from >= 0 ? lv[from] : Eigen::Vector2f(Eigen::Vector2f::Zero()));
       s.target_angle.data()[k] = std::atan2(t.y(), t.x());
-      s.mask.data()[k] = (m.data()[k] && t.norm() > 0.5f) ? 1 : 0;
+      s.mask.data()[k] = (from >= 0 && lm[from] && t.norm() > 0.5f) ? 1 : 0;
     }
   }
-  s.bev = warpGrid(bev, warp, std::array<float, 3>{0.f, 0.f, 0.f});
+  s.bev = BevGrid(g, std::array<float, 3>{0.f, 0.f, 0.f});
+  for (std::size_t k = 0; k < warp_src.size(); ++k) {
+    if (warp_src[k] >= 0) s.bev.data()[k] = bev.data()[warp_src[k]];
+  }
   if (dropout) {
     std::uniform_int_distribution<std::size_t> cell(0, s.bev.size() - 1);
     const std::size_t n =
         static_cast<std::size_t>(std::floor(static_cast<double>(cell(*rng)) * p.dropout_fraction));
     for (std::size_t i = 0; i < n; ++i) s.bev.data()[cell(*rng)] = {0.f, 0.f, 0.f};
   }
-  s.initial_field = core::OrField(g);
-  s.distance = core::Grid<float>(g, 0.f);
+  bool fitted = false;
   if (s.has_route) {
     auto curve = fitCurve(s.route, {});
-    if (curve) initialFieldFromCurve(*curve, g, {}, &s.initial_field, &s.distance);
+    if (curve) {
+      initialFieldFromCurve(*curve, g, {}, &s.initial_field, &s.distance);
+      fitted = true;
+    }
+  }
+  if (!fitted) {
+    s.initial_field = core::OrField(g);
+    s.distance = core::Grid<float>(g, 0.f);
   }
   return s;
 }
