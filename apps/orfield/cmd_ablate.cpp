@@ -37,7 +37,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
       "  orfield ablate configs/ablation/demo.yaml\n"
       "  orfield ablate configs/ablation/paper.yaml --out runs/paper --frames 0:400:5\n"
       "  orfield ablate configs/ablation/paper.yaml --only Gr Ne/RRT --out runs/gr\n"
-      "  orfield ablate CONFIG --out runs/s0 --shard 0/4   # then: orfield merge runs/s* --out runs/all\n"
+      "  orfield ablate CONFIG --out runs/s0 --shard 0/4   # then: orfield merge runs/s* --out "
+      "runs/all\n"
       "Run it again with the same --out to resume a killed run (no lost or duplicated rows).");
   cmd->callback([&options, args] {
     auto logger = makeCliLogger(options);

@@ -24,8 +24,8 @@ constexpr int kFrames = 4;
 struct Dataset {
   fs::path root;
   Dataset() {
-    root = fs::path(::testing::TempDir()) /
-           ("orfield_driver_conformance_" + std::to_string(getpid()));
+    root =
+        fs::path(::testing::TempDir()) / ("orfield_driver_conformance_" + std::to_string(getpid()));
     fs::remove_all(root);
     sim::SimConfig cfg;
     cfg.town.size_m = 160.0;
@@ -121,8 +121,7 @@ TEST_P(DriverConformance, StreamsValidFramesThenEndOfData) {
     if (f.ground_truth && !f.ground_truth->future_ego.empty()) {
       EXPECT_LT(f.ground_truth->future_ego.points.front().norm(), 0.5)
           << "the ground-truth future starts at the ego";
-      for (const Eigen::Vector2d& p : f.ground_truth->future_ego.points)
-        ASSERT_TRUE(p.allFinite());
+      for (const Eigen::Vector2d& p : f.ground_truth->future_ego.points) ASSERT_TRUE(p.allFinite());
     }
   }
   // After the end, the end again (no crash, no new frames).

@@ -231,8 +231,9 @@ class Loader {
       bool ok = true;
       if (field != "none" && !exp_.findField(field)) {
         issue(pair[0], path,
-              "field id '" + field + "' is not defined under fields: (or 'none' for a field-free "
-              "planner)");
+              "field id '" + field +
+                  "' is not defined under fields: (or 'none' for a field-free "
+                  "planner)");
         ok = false;
       }
       if (!exp_.findPlanner(planner)) {

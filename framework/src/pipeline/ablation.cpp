@@ -83,8 +83,10 @@ core::Expected<FrameSelection> FrameSelection::parse(const std::string& text) {
   FrameSelection s;
   std::vector<std::string> parts(1);
   for (char c : text) {
-    if (c == ':') parts.emplace_back();
-    else parts.back() += c;
+    if (c == ':')
+      parts.emplace_back();
+    else
+      parts.back() += c;
   }
   if (parts.size() > 3) return core::invalidArgument("--frames '" + text + "': expected A:B:STEP");
   auto read = [&](std::size_t i, std::int64_t* out) -> core::Status {
@@ -106,7 +108,8 @@ core::Expected<FrameSelection> FrameSelection::parse(const std::string& text) {
 
 core::Expected<Shard> Shard::parse(const std::string& text) {
   const auto slash = text.find('/');
-  if (slash == std::string::npos) return core::invalidArgument("--shard '" + text + "': expected I/N");
+  if (slash == std::string::npos)
+    return core::invalidArgument("--shard '" + text + "': expected I/N");
   auto i = parseInt(text.substr(0, slash), "--shard");
   auto n = parseInt(text.substr(slash + 1), "--shard");
   if (!i) return i.status();
@@ -142,7 +145,8 @@ core::Expected<std::vector<std::pair<std::string, std::string>>> selectPairs(
         known += (known.empty() ? "" : ", ") + config::Experiment::methodName(f, p);
       return core::invalidArgument("--only '" + o +
                                    "' matches no field id, planner id or method of the "
-                                   "ablation; methods: " + known);
+                                   "ablation; methods: " +
+                                   known);
     }
   }
   return out;
@@ -165,11 +169,7 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
   auto plugins = PluginSet::create(experiment, host, pairs, logger);
   if (!plugins) return plugins.status();
   // The fields the pairs use, each computed once per frame.
-  std::vector<std::string> field_ids;
-  for (const auto& [f, p] : pairs) {
-    if (f != "none" && std::find(field_ids.begin(), field_ids.end(), f) == field_ids.end())
-      field_ids.push_back(f);
-  }
+  const std::vector<std::string> field_ids = usedFieldIds(pairs);
 
   observe::Observer observer(observer_params.value());
   // The paper's evaluation alignment needs the whole trajectory: stream the driver once first.
@@ -238,8 +238,8 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
     }
   }
   ORFIELD_RETURN_IF_ERROR(writeRecordFiles(options.out_dir, kept, settings.metric.definition));
-  ORFIELD_RETURN_IF_ERROR(
-      io::writeFileAtomic(options.out_dir / "config.yaml", config::effectiveConfigText(experiment)));
+  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(options.out_dir / "config.yaml",
+                                              config::effectiveConfigText(experiment)));
   RunInfo info;
   info.name = experiment.name;
   info.definition = settings.metric.definition;
@@ -325,11 +325,10 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
       logger->warn("frame {}: {}", frame->index, observation.status().toString());
     } else {
       const core::Observation& obs = observation.value();
-      const std::string category =
-          obs.route_window.size() >= 2
-              ? std::string(eval::categoryName(eval::categorizeRoute(obs.route_window,
-                                                                     obs.route_matched)))
-              : "unknown";
+      const std::string category = obs.route_window.size() >= 2
+                                       ? std::string(eval::categoryName(eval::categorizeRoute(
+                                             obs.route_window, obs.route_matched)))
+                                       : "unknown";
       core::Path truth;
       if (settings.metrics_enabled) {
         truth = cutGroundTruth(past, ego, frame->ground_truth->future_ego, settings.ground_truth);

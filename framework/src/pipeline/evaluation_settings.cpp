@@ -55,8 +55,8 @@ core::Expected<EvaluationSettings> EvaluationSettings::fromYaml(const YAML::Node
   EvaluationSettings s;
   if (!node || node.IsNull()) return s;
   ORFIELD_RETURN_IF_ERROR(checkKeys(node, "evaluation",
-                                    {"metrics", "hit_threshold_m", "ground_truth",
-                                     "time_budget_ms", "viz_every", "viz_max_frames", "fusion"}));
+                                    {"metrics", "hit_threshold_m", "ground_truth", "time_budget_ms",
+                                     "viz_every", "viz_max_frames", "fusion"}));
   const std::string p = "evaluation.";
   std::string metrics = "paper";
   ORFIELD_RETURN_IF_ERROR(readKey(node, p, "metrics", &metrics));
@@ -75,8 +75,8 @@ core::Expected<EvaluationSettings> EvaluationSettings::fromYaml(const YAML::Node
   ORFIELD_RETURN_IF_ERROR(readKey(node, p, "viz_every", &s.viz_every));
   ORFIELD_RETURN_IF_ERROR(readKey(node, p, "viz_max_frames", &s.viz_max_frames));
   if (const YAML::Node gt = node["ground_truth"]) {
-    ORFIELD_RETURN_IF_ERROR(checkKeys(gt, "evaluation.ground_truth",
-                                      {"window_half_m", "rdp_epsilon_m", "uturn_cos"}));
+    ORFIELD_RETURN_IF_ERROR(
+        checkKeys(gt, "evaluation.ground_truth", {"window_half_m", "rdp_epsilon_m", "uturn_cos"}));
     const std::string q = "evaluation.ground_truth.";
     ORFIELD_RETURN_IF_ERROR(readKey(gt, q, "window_half_m", &s.ground_truth.window_half_m));
     ORFIELD_RETURN_IF_ERROR(readKey(gt, q, "rdp_epsilon_m", &s.ground_truth.rdp_epsilon_m));

@@ -1,5 +1,7 @@
 #include "orfield/pipeline/plugin_set.hpp"
 
+#include <algorithm>
+
 namespace orfield::pipeline {
 
 plugin::PluginContext PluginSet::contextFor(const std::shared_ptr<State>& state,
@@ -7,14 +9,13 @@ plugin::PluginContext PluginSet::contextFor(const std::shared_ptr<State>& state,
   plugin::PluginContext ctx = config::makeContext(*state->experiment, spec, state->logger);
   // Weak references: plugins may keep their context, and the state owns the plugins.
   std::weak_ptr<State> weak = state;
-  ctx.field_source = [weak](const std::string& id)
-      -> core::Expected<std::shared_ptr<plugin::FieldSource>> {
+  ctx.field_source =
+      [weak](const std::string& id) -> core::Expected<std::shared_ptr<plugin::FieldSource>> {
     auto s = weak.lock();
     if (!s) return core::failedPrecondition("the plugin set of field '" + id + "' is gone");
     return fieldById(s, id);
   };
-  ctx.planner =
-      [weak](const std::string& id) -> core::Expected<std::shared_ptr<plugin::Planner>> {
+  ctx.planner = [weak](const std::string& id) -> core::Expected<std::shared_ptr<plugin::Planner>> {
     auto s = weak.lock();
     if (!s) return core::failedPrecondition("the plugin set of planner '" + id + "' is gone");
     return plannerById(s, id);
@@ -84,8 +85,8 @@ core::Expected<std::shared_ptr<plugin::Driver>> PluginSet::createDriver(
                                     ": no `driver:` block; the runner needs frames (e.g. "
                                     "driver: {plugin: sim} or {plugin: replay, root: ...})");
   }
-  auto driver = host.createDriver(
-      experiment.driver->type, config::makeContext(experiment, *experiment.driver, logger));
+  auto driver = host.createDriver(experiment.driver->type,
+                                  config::makeContext(experiment, *experiment.driver, logger));
   if (!driver) return driver.status().withContext("driver (" + experiment.driver->location + ")");
   return driver.value();
 }
@@ -98,6 +99,16 @@ plugin::FieldSource* PluginSet::field(const std::string& id) const {
 plugin::Planner* PluginSet::planner(const std::string& id) const {
   auto it = state_->planners.find(id);
   return it == state_->planners.end() ? nullptr : it->second.get();
+}
+
+std::vector<std::string> usedFieldIds(
+    const std::vector<std::pair<std::string, std::string>>& pairs) {
+  std::vector<std::string> ids;
+  for (const auto& [field, planner] : pairs) {
+    if (field != "none" && std::find(ids.begin(), ids.end(), field) == ids.end())
+      ids.push_back(field);
+  }
+  return ids;
 }
 
 }  // namespace orfield::pipeline

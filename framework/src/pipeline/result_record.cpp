@@ -44,9 +44,12 @@ std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"') out += "\"\"";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '"')
+      out += "\"\"";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out + "\"";
 }
@@ -105,8 +108,8 @@ core::Expected<ResultRecord> fromJsonLine(const std::string& line) {
     r.ego_in_map = {ego.at(0).get<double>(), ego.at(1).get<double>(), ego.at(2).get<double>()};
     for (const json& p : j.at("path")) r.path.points.emplace_back(p.at(0), p.at(1));
     const json& t = j.at("times");
-    r.times = {t.at("observe_ms"), t.at("field_ms"),   t.at("plan_ms"),
-               t.at("metrics_ms"), t.at("read_ms"), t.at("frame_ms")};
+    r.times = {t.at("observe_ms"), t.at("field_ms"), t.at("plan_ms"),
+               t.at("metrics_ms"), t.at("read_ms"),  t.at("frame_ms")};
     for (std::size_t i = 0; i < kRadiiM.size(); ++i) {
       const std::string key = std::to_string(static_cast<int>(kRadiiM[i])) + "m";
       r.paper[i] = metricFrom(j.at("paper").at(key));
@@ -141,7 +144,8 @@ std::string toCsvLine(const ResultRecord& r, eval::MetricDefinition d) {
   }
   o << ',' << number(r.times.observe_ms, 3) << ',' << number(r.times.field_ms, 3) << ','
     << number(r.times.plan_ms, 3) << ',' << number(r.times.metrics_ms, 3) << ','
-    << number(r.times.read_ms, 3) << ',' << number(r.times.frame_ms, 3) << ',' << csvField(r.message);
+    << number(r.times.read_ms, 3) << ',' << number(r.times.frame_ms, 3) << ','
+    << csvField(r.message);
   return o.str();
 }
 
@@ -168,11 +172,10 @@ void sortRecords(std::vector<ResultRecord>* records) {
   auto key = [](const ResultRecord& r) { return std::tie(r.sequence, r.frame, r.pair); };
   std::stable_sort(records->begin(), records->end(),
                    [&](const ResultRecord& a, const ResultRecord& b) { return key(a) < key(b); });
-  records->erase(std::unique(records->begin(), records->end(),
-                             [&](const ResultRecord& a, const ResultRecord& b) {
-                               return key(a) == key(b);
-                             }),
-                 records->end());
+  records->erase(
+      std::unique(records->begin(), records->end(),
+                  [&](const ResultRecord& a, const ResultRecord& b) { return key(a) == key(b); }),
+      records->end());
 }
 
 core::Status writeRecordFiles(const std::filesystem::path& dir,

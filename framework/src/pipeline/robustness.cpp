@@ -21,11 +21,7 @@ namespace fs = std::filesystem;
 namespace orfield::pipeline {
 namespace {
 
-const observe::Rgb kPalette[] = {{230, 25, 75},   {60, 180, 75},  {0, 130, 200},  {245, 130, 48},
-                                 {145, 30, 180},  {70, 240, 240}, {240, 50, 230}, {210, 245, 60},
-                                 {250, 190, 212}, {0, 128, 128},  {170, 110, 40}, {128, 0, 0}};
-
-observe::Rgb colourOf(std::size_t method) { return kPalette[method % std::size(kPalette)]; }
+observe::Rgb colourOf(std::size_t method) { return methodColour(method); }
 
 // One (angle, method) outcome.
 struct Row {
@@ -121,11 +117,7 @@ core::Expected<std::vector<RobustnessMethodResult>> runRobustness(
   const auto pairs = pairs_or.value();
   auto plugins = PluginSet::create(experiment, host, pairs, logger);
   if (!plugins) return plugins.status();
-  std::vector<std::string> field_ids;
-  for (const auto& [f, p] : pairs) {
-    if (f != "none" && std::find(field_ids.begin(), field_ids.end(), f) == field_ids.end())
-      field_ids.push_back(f);
-  }
+  const std::vector<std::string> field_ids = usedFieldIds(pairs);
 
   // Stream up to the frame; the frames before it go into the scan history (without their route:
   // the localiser of each rotation starts afresh on the rotated route).

@@ -19,9 +19,9 @@ namespace fs = std::filesystem;
 namespace orfield::pipeline {
 namespace {
 
-const observe::Rgb kPalette[] = {{230, 25, 75},  {60, 180, 75},   {0, 130, 200}, {245, 130, 48},
-                                 {145, 30, 180}, {70, 240, 240},  {240, 50, 230}, {210, 245, 60},
-                                 {250, 190, 212}, {0, 128, 128}, {170, 110, 40}, {128, 0, 0}};
+const observe::Rgb kPalette[] = {{230, 25, 75},   {60, 180, 75},  {0, 130, 200},  {245, 130, 48},
+                                 {145, 30, 180},  {70, 240, 240}, {240, 50, 230}, {210, 245, 60},
+                                 {250, 190, 212}, {0, 128, 128},  {170, 110, 40}, {128, 0, 0}};
 
 std::string frameTag(const std::string& sequence, std::int64_t frame) {
   char buf[32];
@@ -55,6 +55,8 @@ core::Path readRoute(const fs::path& file) {
 }
 
 }  // namespace
+
+observe::Rgb methodColour(std::size_t index) { return kPalette[index % std::size(kPalette)]; }
 
 std::string fileSafe(const std::string& name) {
   std::string out;
@@ -94,9 +96,9 @@ void RunViz::drawPlan(const std::string& sequence, std::int64_t frame, const Res
                       const core::OrField* field, const plugin::PlanResult& result,
                       const core::Observation& observation) {
   const core::OrField zero = core::OrField::uniform(observation.geometry, {0.f, 0.f});
-  const fs::path png = dir_ / (frameTag(sequence, frame) + "_plan_" +
-                               fileSafe(config::Experiment::methodName(row.field, row.planner)) +
-                               ".png");
+  const fs::path png =
+      dir_ / (frameTag(sequence, frame) + "_plan_" +
+              fileSafe(config::Experiment::methodName(row.field, row.planner)) + ".png");
   note(plan::writePlanPicture(png, field ? *field : zero, result));
 }
 
@@ -115,16 +117,18 @@ void RunViz::drawFrameImpl(const std::string& sequence, std::int64_t frame,
   observe::RgbImage img = observe::bevPicture(obs.bev);
   if (obs.free_space) {
     for (std::size_t k = 0; k < obs.free_space->size(); ++k) {
-      if (obs.free_space->data()[k]) img.rgb[3 * k + 1] = std::max<std::uint8_t>(img.rgb[3 * k + 1], 70);
+      if (obs.free_space->data()[k])
+        img.rgb[3 * k + 1] = std::max<std::uint8_t>(img.rgb[3 * k + 1], 70);
     }
   }
   observe::drawPath(&img, obs.geometry, obs.route_window, {128, 128, 128}, 1);
   observe::drawPath(&img, obs.geometry, truth, {255, 255, 255}, 3);
   std::ostringstream legend;
-  legend << "# " << tag << "_paths.png\n\nWhite: ground truth; grey: OSM route window; green "
+  legend << "# " << tag
+         << "_paths.png\n\nWhite: ground truth; grey: OSM route window; green "
             "tint: free space.\n\n| method | colour (RGB) |\n|---|---|\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const observe::Rgb c = kPalette[i % std::size(kPalette)];
+    const observe::Rgb c = methodColour(i);
     observe::drawPath(&img, obs.geometry, rows[i].path, c, 2);
     legend << "| " << config::Experiment::methodName(rows[i].field, rows[i].planner) << " | "
            << int(c[0]) << ", " << int(c[1]) << ", " << int(c[2]) << " |\n";
@@ -153,9 +157,8 @@ core::Expected<std::string> writeSequencePictures(const fs::path& dir,
   std::ostringstream md;
   if (steps.empty()) return std::string();
   md << "## Fused trajectories\n\nEach step's waypoint " << params->lookahead_m
-     << " m ahead, fused over the last " << params->window_steps
-     << " plans (prior variance " << params->prior_variance_m2 << " m^2 + "
-     << params->variance_growth_m2_per_m
+     << " m ahead, fused over the last " << params->window_steps << " plans (prior variance "
+     << params->prior_variance_m2 << " m^2 + " << params->variance_growth_m2_per_m
      << " m^2 per metre ahead); error = mean distance of the fused waypoints to the driven "
         "trajectory.\n\n| sequence | method | waypoints | mean error [m] | picture |\n"
         "|---|---|---|---|---|\n";

@@ -186,8 +186,8 @@ core::Status writeSummaries(const std::filesystem::path& dir,
 
   std::ostringstream md;
   md << "# " << info.name << ": ablation summary\n\n"
-     << frames.size() << " frames of " << sequences.size() << " sequence(s), "
-     << info.pairs.size() << " methods, " << records.size() << " rows. Metric definition in the "
+     << frames.size() << " frames of " << sequences.size() << " sequence(s), " << info.pairs.size()
+     << " methods, " << records.size() << " rows. Metric definition in the "
      << "tables: `" << (info.metrics_enabled ? dname : std::string("none")) << "`"
      << " (see docs/evaluation.md). Per-row values: results.csv, metrics.jsonl. Times: "
         "timing.md.\n\n";
@@ -220,8 +220,8 @@ core::Status writeSummaries(const std::filesystem::path& dir,
            << (m.lower_is_better ? "lower" : "higher") << " is better)\n\n";
         markdownTable(md, t, info, m.lower_is_better, "sequence");
         tex << "\\midrule\n\\multicolumn{" << info.pairs.size() + 1 << "}{c}{" << m.tex << "$_{"
-            << static_cast<int>(kRadiiM[k]) << "m}" << (m.lower_is_better ? "\\downarrow" : "\\uparrow")
-            << "$}\\\\\n\\midrule\n";
+            << static_cast<int>(kRadiiM[k]) << "m}"
+            << (m.lower_is_better ? "\\downarrow" : "\\uparrow") << "$}\\\\\n\\midrule\n";
         for (const std::string& key : rowKeys(t)) {
           const auto& row = t.at(key);
           const int best = bestOf(row, m.lower_is_better);
@@ -245,8 +245,8 @@ core::Status writeSummaries(const std::filesystem::path& dir,
     for (std::size_t p = 0; p < info.pairs.size(); ++p) md << "---|";
     md << "\n";
     for (const std::string& key : rowKeys(ade)) {
-      md << "| " << key << " | "
-         << (key == "all" ? frames.size() : category_frames[key].size()) << " |";
+      md << "| " << key << " | " << (key == "all" ? frames.size() : category_frames[key].size())
+         << " |";
       const int best = bestOf(ade.at(key), true);
       for (std::size_t p = 0; p < info.pairs.size(); ++p) {
         auto get = [&](const Table& t) {

@@ -50,8 +50,7 @@ core::Status TownParams::validate() const {
     return outOfRange("lanes_min", lanes_min, "[1, 3] (lanes per direction)");
   if (lanes_max < lanes_min || lanes_max > 3)
     return outOfRange("lanes_max", lanes_max, "[lanes_min, 3]");
-  if (roundabouts < 0 || roundabouts > 8)
-    return outOfRange("roundabouts", roundabouts, "[0, 8]");
+  if (roundabouts < 0 || roundabouts > 8) return outOfRange("roundabouts", roundabouts, "[0, 8]");
   if (!(roundabout_radius_m >= 8.0 && roundabout_radius_m <= block_m / 3.0))
     return outOfRange("roundabout_radius_m", roundabout_radius_m, "[8, block_m/3]");
   for (auto [k, v] : {std::pair{"oneway_probability", oneway_probability},
@@ -283,7 +282,8 @@ core::Expected<Town> buildTown(const TownParams& params, std::uint64_t seed) {
     std::vector<std::pair<double, std::size_t>> entries;  // (angle, junction)
   };
   std::vector<Ring> rings;
-  if (params.roundabouts > 0) {  // (no random draws otherwise: towns without rings stay as they were)
+  if (params.roundabouts >
+      0) {  // (no random draws otherwise: towns without rings stay as they were)
     std::vector<std::size_t> eligible;
     for (int j = 1; j + 1 < n; ++j) {
       for (int i = 1; i + 1 < n; ++i) {

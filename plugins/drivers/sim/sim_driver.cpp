@@ -142,9 +142,8 @@ class SimDriver : public orfield::plugin::Driver {
     for (long long k = -n; k <= n; ++k) {
       const long long i = static_cast<long long>(progress_) + k * step;
       if (k == 0 || i < 0 || i > last) continue;
-      const orfield::core::Pose3 sensor =
-          sim::sensorPose(*town_, route_.poses[static_cast<std::size_t>(i)],
-                          cfg_.lidar.mount_height_m);
+      const orfield::core::Pose3 sensor = sim::sensorPose(
+          *town_, route_.poses[static_cast<std::size_t>(i)], cfg_.lidar.mount_height_m);
       orfield::core::Frame f;
       f.pose = origin_.inverse() * sensor;
       f.cloud = lidar_->scan(sensor, static_cast<std::uint64_t>(i) * 7919u + cfg_.seed);

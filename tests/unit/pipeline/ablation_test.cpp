@@ -39,8 +39,7 @@ std::vector<std::string> resultColumns(const fs::path& dir) {
 
 class AblationTest : public ::testing::Test {
  protected:
-  AblationTest()
-      : logger_(log::makeLogger("test", spdlog::level::off)), host_(logger_) {
+  AblationTest() : logger_(log::makeLogger("test", spdlog::level::off)), host_(logger_) {
     host_.setSearchPaths({ORFIELD_PLUGIN_BUILD_DIR});
     root_ = fs::path(::testing::TempDir()) /
             ("orfield_ablation_" + std::to_string(::getpid()) + "_" +
@@ -197,8 +196,8 @@ TEST_F(AblationTest, ShardsMergeIntoTheSingleRun) {
     EXPECT_LT(s->rows, 24);
   }
   fs::create_directories(root_ / "merged");
-  auto m = mergeRuns({root_ / "shard0", root_ / "shard1", root_ / "shard2"}, root_ / "merged",
-                     logger_);
+  auto m =
+      mergeRuns({root_ / "shard0", root_ / "shard1", root_ / "shard2"}, root_ / "merged", logger_);
   ASSERT_TRUE(m.hasValue()) << m.status().message();
   EXPECT_EQ(m->rows, 24u);
   EXPECT_EQ(m->duplicates, 0u);
@@ -237,8 +236,7 @@ TEST_F(AblationTest, ADriverWithoutGroundTruthIsAClearErrorWhenMetricsAreAsked) 
 TEST_F(AblationTest, AFailingPairIsARowMarkedFailedAndTheRunGoesOn) {
   // Field-Bezier needs a field: with `none` every call fails with a Status.
   std::string text = kSmall;
-  text.replace(text.find("ablation:"), std::string::npos,
-               "ablation: [[none, Bez], [IOr, Bez]]\n");
+  text.replace(text.find("ablation:"), std::string::npos, "ablation: [[none, Bez], [IOr, Bez]]\n");
   const config::Experiment e = load(text);
   auto s = run(e, "failing");
   ASSERT_TRUE(s.hasValue()) << s.status().message();

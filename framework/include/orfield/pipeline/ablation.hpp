@@ -61,7 +61,7 @@ ORFIELD_API core::Expected<std::vector<std::pair<std::string, std::string>>> sel
     const config::Experiment& experiment, const std::vector<std::string>& only);
 
 ORFIELD_API core::Expected<AblationSummary> runAblation(
-    const config::Experiment& experiment, plugin::PluginHost& host,
-    const AblationOptions& options, const std::shared_ptr<spdlog::logger>& logger);
+    const config::Experiment& experiment, plugin::PluginHost& host, const AblationOptions& options,
+    const std::shared_ptr<spdlog::logger>& logger);
 
 }  // namespace orfield::pipeline

@@ -63,4 +63,8 @@ class ORFIELD_API PluginSet {
   std::shared_ptr<State> state_;
 };
 
+// The distinct field ids of (field, planner) pairs, in pair order, without `none`.
+ORFIELD_API std::vector<std::string> usedFieldIds(
+    const std::vector<std::pair<std::string, std::string>>& pairs);
+
 }  // namespace orfield::pipeline

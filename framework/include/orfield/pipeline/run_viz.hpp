@@ -13,6 +13,7 @@
 #include "orfield/core/or_field.hpp"
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
+#include "orfield/observe/picture.hpp"
 #include "orfield/pipeline/evaluation_settings.hpp"
 #include "orfield/pipeline/result_record.hpp"
 #include "orfield/pipeline/summary.hpp"
@@ -54,6 +55,9 @@ class ORFIELD_API RunViz {
   bool warned_ = false;
 };
 
+// The colour of the method with this index in every picture of a run (12 distinct colours).
+ORFIELD_API observe::Rgb methodColour(std::size_t index);
+
 // File-name form of a method or id ("Di.'/RRT" -> "Di._prime_RRT").
 ORFIELD_API std::string fileSafe(const std::string& name);
 
@@ -61,7 +65,7 @@ ORFIELD_API std::string fileSafe(const std::string& name);
 // ground truth (the ego poses) and the OSM route (route_<seq>.csv). Returns a markdown section
 // with the fused trajectories' mean distance to the ground truth per method.
 ORFIELD_API core::Expected<std::string> writeSequencePictures(
-    const std::filesystem::path& dir, const std::vector<ResultRecord>& records,
-    const RunInfo& info, const EvaluationSettings& settings);
+    const std::filesystem::path& dir, const std::vector<ResultRecord>& records, const RunInfo& info,
+    const EvaluationSettings& settings);
 
 }  // namespace orfield::pipeline
