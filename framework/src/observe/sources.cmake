@@ -20,6 +20,7 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/field_set.cpp
   ${CMAKE_CURRENT_LIST_DIR}/picture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/field_source_common.cpp
 )
 orfield_find_pcl()
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

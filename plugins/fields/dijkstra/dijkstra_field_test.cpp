@@ -5,14 +5,14 @@ namespace {
 
 using orfield_test::angleDeg;
 
-TEST(DijkstraField, PointsAlongACorridorToTheTarget) {
-  orfield_test::LoadedSources loaded;
-  auto src = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "Di", "dijkstra");
+class DijkstraField : public orfield_test::FieldSourceTest {};
+
+TEST_F(DijkstraField, PointsAlongACorridorToTheTarget) {
+  auto src = load("Di", "dijkstra");
   ASSERT_TRUE(src);
   auto obs = orfield_test::corridorScene();
   orfield::core::OrField f;
-  ASSERT_TRUE(src->compute(obs, &f).isOk());
-  ASSERT_TRUE(f.validate().isOk());
+  ASSERT_TRUE(compute(src.get(), obs, &f));
   for (double x = -10; x <= 8; x += 2) {
     EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({x, 0.0})), {1.0, 0.0}), 1.0) << x;
   }
@@ -21,24 +21,22 @@ TEST(DijkstraField, PointsAlongACorridorToTheTarget) {
   EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({0.0, -8.0})), {0.0, 1.0}), 10.0);
 }
 
-TEST(DijkstraField, TurnsLeftAtATJunctionWhenTheTargetIsLeft) {
-  orfield_test::LoadedSources loaded;
-  auto src = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "Di", "dijkstra");
+TEST_F(DijkstraField, TurnsLeftAtATJunctionWhenTheTargetIsLeft) {
+  auto src = load("Di", "dijkstra");
   ASSERT_TRUE(src);
   auto obs = orfield_test::tJunctionScene();
   orfield::core::OrField f;
-  ASSERT_TRUE(src->compute(obs, &f).isOk());
+  ASSERT_TRUE(compute(src.get(), obs, &f));
   const Eigen::Vector2f in_cross = f.at(obs.geometry.cellOf({11.0, 6.0}));
   EXPECT_LT(angleDeg(in_cross, {0.0, 1.0}), 1.0);
   const Eigen::Vector2f right_arm = f.at(obs.geometry.cellOf({11.0, -6.0}));
   EXPECT_LT(angleDeg(right_arm, {0.0, 1.0}), 1.0);  // come back across the junction
 }
 
-TEST(DijkstraField, FullObservationNeedsTheOracleFreeSpace) {
-  orfield_test::LoadedSources loaded;
+TEST_F(DijkstraField, FullObservationNeedsTheOracleFreeSpace) {
   YAML::Node params;
   params["observation"] = "full";
-  auto src = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "Di_full", "dijkstra", params);
+  auto src = load("Di_full", "dijkstra", params);
   ASSERT_TRUE(src);
   auto obs = orfield_test::corridorScene();
   obs.full_free_space.reset();

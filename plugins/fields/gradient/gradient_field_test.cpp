@@ -5,18 +5,17 @@ namespace {
 
 using orfield_test::angleDeg;
 
-std::shared_ptr<orfield::plugin::FieldSource> gradient(orfield_test::LoadedSources* loaded) {
-  return orfield_test::loadField(loaded, FIELD_PLUGIN_DIR, "Gr", "gradient");
-}
+class GradientField : public orfield_test::FieldSourceTest {
+ protected:
+  std::shared_ptr<orfield::plugin::FieldSource> gradient() { return load("Gr", "gradient"); }
+};
 
-TEST(GradientField, IsParallelToTheCorridorWallsAndPointsToTheTarget) {
-  orfield_test::LoadedSources loaded;
-  auto src = gradient(&loaded);
+TEST_F(GradientField, IsParallelToTheCorridorWallsAndPointsToTheTarget) {
+  auto src = gradient();
   ASSERT_TRUE(src);
   auto obs = orfield_test::corridorScene();
   orfield::core::OrField f;
-  ASSERT_TRUE(src->compute(obs, &f).isOk());
-  ASSERT_TRUE(f.validate().isOk());
+  ASSERT_TRUE(compute(src.get(), obs, &f));
   for (double x = -10; x <= 6; x += 2) {
     for (double y : {-2.0, -1.0, 0.0, 1.0, 2.0}) {
       EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({x, y})), {1.0, 0.0}), 2.0) << x << " " << y;
@@ -24,26 +23,24 @@ TEST(GradientField, IsParallelToTheCorridorWallsAndPointsToTheTarget) {
   }
 }
 
-TEST(GradientField, PointsBackIntoFreeSpaceOutsideIt) {
-  orfield_test::LoadedSources loaded;
-  auto src = gradient(&loaded);
+TEST_F(GradientField, PointsBackIntoFreeSpaceOutsideIt) {
+  auto src = gradient();
   ASSERT_TRUE(src);
   auto obs = orfield_test::corridorScene();
   orfield::core::OrField f;
-  ASSERT_TRUE(src->compute(obs, &f).isOk());
+  ASSERT_TRUE(compute(src.get(), obs, &f));
   for (double x : {-8.0, 0.0, 8.0}) {
     EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({x, 6.0})), {0.0, -1.0}), 5.0);
     EXPECT_LT(angleDeg(f.at(obs.geometry.cellOf({x, -6.0})), {0.0, 1.0}), 5.0);
   }
 }
 
-TEST(GradientField, TurnsLeftAtATJunctionAndTheSignFollowsTheTarget) {
-  orfield_test::LoadedSources loaded;
-  auto src = gradient(&loaded);
+TEST_F(GradientField, TurnsLeftAtATJunctionAndTheSignFollowsTheTarget) {
+  auto src = gradient();
   ASSERT_TRUE(src);
   auto left = orfield_test::tJunctionScene();
   orfield::core::OrField f;
-  ASSERT_TRUE(src->compute(left, &f).isOk());
+  ASSERT_TRUE(compute(src.get(), left, &f));
   EXPECT_LT(angleDeg(f.at(left.geometry.cellOf({11.0, 8.0})), {0.0, 1.0}), 5.0);
   EXPECT_LT(angleDeg(f.at(left.geometry.cellOf({11.0, -8.0})), {0.0, 1.0}), 5.0);
   EXPECT_LT(angleDeg(f.at(left.geometry.cellOf({-6.0, 1.0})), {1.0, 0.0}), 5.0);
@@ -51,14 +48,13 @@ TEST(GradientField, TurnsLeftAtATJunctionAndTheSignFollowsTheTarget) {
   auto right = orfield_test::tJunctionScene();
   right.route_window.points = {{-10.0, 0.0}, {0.0, 0.0}, {11.0, 0.0}, {11.0, -15.0}};
   orfield::core::OrField g;
-  ASSERT_TRUE(src->compute(right, &g).isOk());
+  ASSERT_TRUE(compute(src.get(), right, &g));
   EXPECT_LT(angleDeg(g.at(right.geometry.cellOf({11.0, 8.0})), {0.0, -1.0}), 5.0);
   EXPECT_LT(angleDeg(g.at(right.geometry.cellOf({11.0, -8.0})), {0.0, -1.0}), 5.0);
 }
 
-TEST(GradientField, RotatingTheInputsRotatesTheField) {
-  orfield_test::LoadedSources loaded;
-  auto src = gradient(&loaded);
+TEST_F(GradientField, RotatingTheInputsRotatesTheField) {
+  auto src = gradient();
   ASSERT_TRUE(src);
   auto inside = [](double x, double y) {
     return (std::abs(y) <= 3.0 && x <= 14.0) || std::abs(x - 11.0) <= 3.0;
@@ -68,8 +64,8 @@ TEST(GradientField, RotatingTheInputsRotatesTheField) {
   auto b = orfield_test::makeScene([&](double x, double y) { return inside(y, -x); },
                                    {{0.0, -10.0}, {0.0, 11.0}, {-15.0, 11.0}});
   orfield::core::OrField fa, fb;
-  ASSERT_TRUE(src->compute(a, &fa).isOk());
-  ASSERT_TRUE(src->compute(b, &fb).isOk());
+  ASSERT_TRUE(compute(src.get(), a, &fa));
+  ASSERT_TRUE(compute(src.get(), b, &fb));
   int agree = 0, total = 0;
   for (double x = -12; x <= 12; x += 1.5) {
     for (double y = -12; y <= 12; y += 1.5) {

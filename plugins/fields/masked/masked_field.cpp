@@ -1,30 +1,12 @@
 // masked (FS-): wraps another field source of the same experiment, by id, and sets the field's
 // length to 0 outside free space (the paper's FS-DOr. when it wraps the learned field).
 #include "orfield/observe/field_builders.hpp"
+#include "orfield/observe/field_source_common.hpp"
 #include "orfield/plugin/register.hpp"
 
 namespace orfield_masked {
 
 using orfield::core::Status;
-
-struct Params {
-  std::string source;
-  std::string observation = "partial";
-  int uniform_filter_size = 1;
-  Status validate() const {
-    if (source.empty()) return orfield::core::invalidArgument("source must name a field id");
-    if (observation != "partial" && observation != "full") {
-      return orfield::core::invalidArgument("observation = '" + observation +
-                                            "' is not one of: partial, full");
-    }
-    if (uniform_filter_size < 1 || uniform_filter_size % 2 == 0) {
-      return orfield::core::invalidArgument(
-          "uniform_filter_size = " + std::to_string(uniform_filter_size) +
-          " must be an odd number >= 1");
-    }
-    return Status::ok();
-  }
-};
 
 class MaskedField : public orfield::plugin::FieldSource {
  public:
@@ -34,40 +16,39 @@ class MaskedField : public orfield::plugin::FieldSource {
       return orfield::core::invalidArgument(
           "source is required: the id of the field source to mask");
     }
-    params_.source = source.as<std::string>();
-    params_.observation = context.params["observation"].as<std::string>();
-    params_.uniform_filter_size = context.params["uniform_filter_size"].as<int>();
-    ORFIELD_RETURN_IF_ERROR(params_.validate());
-    if (params_.source == context.id) {
-      return orfield::core::invalidArgument("source = '" + params_.source + "' wraps itself");
+    source_ = source.as<std::string>();
+    if (source_.empty()) return orfield::core::invalidArgument("source must name a field id");
+    ORFIELD_RETURN_IF_ERROR(common_.configure(context.params));
+    if (source_ == context.id) {
+      return orfield::core::invalidArgument("source = '" + source_ + "' wraps itself");
     }
     if (!context.field_source) {
       return orfield::core::failedPrecondition(
           "masked: the host gives no access to other field sources");
     }
-    auto inner = context.field_source(params_.source);
-    if (!inner) return inner.status().withContext("masked: source '" + params_.source + "'");
+    auto inner = context.field_source(source_);
+    if (!inner) return inner.status().withContext("masked: source '" + source_ + "'");
     inner_ = inner.value();
-    if (!inner_) return orfield::core::notFound("masked: source '" + params_.source + "' is null");
+    if (!inner_) return orfield::core::notFound("masked: source '" + source_ + "' is null");
     return Status::ok();
   }
 
   Status compute(const orfield::core::Observation& obs, orfield::core::OrField* field) override {
     if (field == nullptr) return orfield::core::invalidArgument("field must not be null");
-    const auto& free = params_.observation == "full" ? obs.full_free_space : obs.free_space;
+    const auto* free = common_.freeSpace(obs);
     if (!free) {
       return orfield::core::failedPrecondition("masked: the observation has no " +
-                                               params_.observation + " free space");
+                                               common_.observation + " free space");
     }
-    ORFIELD_RETURN_IF_ERROR(
-        inner_->compute(obs, field).withContext("masked(" + params_.source + ")"));
-    orfield::observe::uniformFilter(field, params_.uniform_filter_size);
+    ORFIELD_RETURN_IF_ERROR(inner_->compute(obs, field).withContext("masked(" + source_ + ")"));
+    common_.postProcess(field);
     orfield::observe::maskField(field, *free);
     return Status::ok();
   }
 
  private:
-  Params params_;
+  orfield::observe::FreeSpaceFieldParams common_;  // observation, uniform_filter_size
+  std::string source_;
   std::shared_ptr<orfield::plugin::FieldSource> inner_;
 };
 

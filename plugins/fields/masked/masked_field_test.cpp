@@ -3,18 +3,19 @@
 
 namespace {
 
-TEST(MaskedField, KeepsTheWrappedFieldInsideAndZeroesItOutside) {
-  orfield_test::LoadedSources loaded;
-  auto inner = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "IOr", "initial");
+class MaskedField : public orfield_test::FieldSourceTest {};
+
+TEST_F(MaskedField, KeepsTheWrappedFieldInsideAndZeroesItOutside) {
+  auto inner = load("IOr", "initial");
   ASSERT_TRUE(inner);
   YAML::Node params;
   params["source"] = "IOr";
-  auto masked = orfield_test::loadField(&loaded, FIELD_PLUGIN_DIR, "FS_IOr", "masked", params);
+  auto masked = load("FS_IOr", "masked", params);
   ASSERT_TRUE(masked);
   auto obs = orfield_test::corridorScene();
   orfield::core::OrField fi, fm;
-  ASSERT_TRUE(inner->compute(obs, &fi).isOk());
-  ASSERT_TRUE(masked->compute(obs, &fm).isOk());
+  ASSERT_TRUE(compute(inner.get(), obs, &fi));
+  ASSERT_TRUE(compute(masked.get(), obs, &fm));
   int inside = 0;
   for (std::size_t k = 0; k < fm.vectors().size(); ++k) {
     if (obs.free_space->data()[k]) {
@@ -27,7 +28,7 @@ TEST(MaskedField, KeepsTheWrappedFieldInsideAndZeroesItOutside) {
   EXPECT_GT(inside, 1000);
 }
 
-TEST(MaskedField, RejectsAnUnknownSourceId) {
+TEST_F(MaskedField, RejectsAnUnknownSourceId) {
   orfield_test::LoadedSources loaded;
   loaded.host = std::make_unique<orfield::plugin::PluginHost>(
       orfield::log::makeLogger("test", spdlog::level::off));

@@ -1,5 +1,6 @@
 // Test support for the field-source plugins: hand-made observations (corridors, junctions) built
-// in memory, and loading a field plugin through the plugin host. Header-only, tests only.
+// in memory, loading a field plugin through the plugin host, and the plugin tests' fixture.
+// Header-only, tests only.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "orfield/core/observation.hpp"
 #include "orfield/log/logging.hpp"
@@ -109,6 +111,38 @@ inline std::shared_ptr<orfield::plugin::FieldSource> loadField(LoadedSources* lo
   loaded->by_id[id] = source.value();
   return source.value();
 }
+
+// Fixture of the field-plugin tests: sources loaded from the test's FIELD_PLUGIN_DIR (override
+// pluginDir() otherwise) and computed on a scene. Failures name the source and the status.
+class FieldSourceTest : public ::testing::Test {
+ protected:
+  virtual std::string pluginDir() const {
+#ifdef FIELD_PLUGIN_DIR
+    return FIELD_PLUGIN_DIR;
+#else
+    return {};
+#endif
+  }
+
+  // loadField() over this fixture's host: `type` as field `id`, params over the schema defaults.
+  std::shared_ptr<orfield::plugin::FieldSource> load(const std::string& id, const std::string& type,
+                                                     YAML::Node params = {}) {
+    return loadField(&loaded_, pluginDir(), id, type, std::move(params));
+  }
+
+  // Computes `source` on `obs` into *field; success only when it succeeds and the field is valid.
+  static ::testing::AssertionResult compute(orfield::plugin::FieldSource* source,
+                                            const core::Observation& obs, core::OrField* field) {
+    if (source == nullptr) return ::testing::AssertionFailure() << "no field source";
+    const core::Status st = source->compute(obs, field);
+    if (!st.isOk()) return ::testing::AssertionFailure() << "compute: " << st.message();
+    const core::Status valid = field->validate();
+    if (!valid.isOk()) return ::testing::AssertionFailure() << "field: " << valid.message();
+    return ::testing::AssertionSuccess();
+  }
+
+  LoadedSources loaded_;
+};
 
 // Angle [deg] between a field vector and a body-frame direction.
 inline double angleDeg(const Eigen::Vector2f& v, const Eigen::Vector2d& d) {
