@@ -1,16 +1,13 @@
-// Geometric free space: the only file of the framework that uses PCL (RANSAC ground plane).
-#include <pcl/ModelCoefficients.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
-
+// Geometric free space without labels or training, per BEV cell: the lowest and highest point of
+// each cell, a ground plane fitted robustly to the lowest points (seeded at the sensor's ground,
+// lower-envelope band), the height-above-ground, height-step and slope tests, then the label
+// pipeline's padding and cleaning on the resulting pseudo-classes (ground, raised, obstacle).
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "orfield/observe/distance_transform.hpp"
 #include "orfield/observe/free_space.hpp"
 
 namespace orfield::observe {
@@ -47,49 +44,324 @@ core::Status GeometricFreeSpaceParams::validate() const {
 
 namespace {
 
-// Ground plane z = a x + b y + c in the lifted sensor frame; falls back to z = 0 (the sensor
-// height) when RANSAC finds nothing usable.
+constexpr int kMinRegionCells = 40;  // as LabelFreeSpaceParams::min_region_cells
+constexpr float kNone = std::numeric_limits<float>::infinity();
+
+// Ground plane h = a x + b y + c in the lifted sensor frame (h = z + sensor height).
 struct Plane {
   double a = 0.0, b = 0.0, c = 0.0;
-  double height(double x, double y) const { return a * x + b * y + c; }
 };
 
-Plane fitGround(const core::PointCloud& cloud, double lift, const GeometricFreeSpaceParams& p) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr pts(new pcl::PointCloud<pcl::PointXYZ>);
-  const double r2 = p.plane_radius_m * p.plane_radius_m;
-  std::size_t candidates = 0;
-  for (const auto& q : cloud.points) {
-    const double z = q.z + lift;
-    if (q.x * q.x + q.y * q.y <= r2 && std::abs(z) < 1.0) ++candidates;
-  }
-  const std::size_t stride = std::max<std::size_t>(1, candidates / p.plane_max_points);
-  std::size_t i = 0;
-  for (const auto& q : cloud.points) {
-    const double z = q.z + lift;
-    if (!(q.x * q.x + q.y * q.y <= r2 && std::abs(z) < 1.0)) continue;
-    if (i++ % stride == 0) pts->push_back({q.x, q.y, static_cast<float>(z)});
-  }
+// Least squares on the lowest point of the cells within the radius whose height above the
+// current plane lies in [-2 band, band]. It starts level at a low quantile of the lowest points
+// within plane_radius / 4 (the road the vehicle stands on is the lowest large surface around it);
+// over the iterations the band tightens from 1.5 to 1 plane_distance and the radius grows from a
+// quarter to all of plane_radius, so the fit follows that road and not the raised sidewalks beside
+// it. Keeps the previous plane when too few cells qualify or the fit tilts more than 15 deg.
+Plane fitGround(const std::vector<float>& lo, const core::GridGeometry& g,
+                const GeometricFreeSpaceParams& p) {
   Plane plane;
-  if (pts->size() < 50) return plane;
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-  seg.setAxis(Eigen::Vector3f::UnitZ());
-  seg.setEpsAngle(15.0 * M_PI / 180.0);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(p.plane_distance_m);
-  seg.setMaxIterations(p.plane_iterations);
-  seg.setInputCloud(pts);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coeff;
-  seg.segment(inliers, coeff);
-  if (coeff.values.size() != 4 || inliers.indices.size() < 30) return plane;
-  const double nz = coeff.values[2];
-  if (std::abs(nz) < 0.8) return plane;
-  plane.a = -coeff.values[0] / nz;
-  plane.b = -coeff.values[1] / nz;
-  plane.c = -coeff.values[3] / nz;
+  const int iterations = std::clamp(p.plane_iterations, 1, 8);  // more change nothing
+  const double res = g.resolution_m;
+  const core::CellIndex ego = g.egoCell();
+  {
+    const int rc = static_cast<int>(0.25 * p.plane_radius_m / res);
+    std::vector<float> near;
+    near.reserve(4096);
+    for (int r = std::max(0, ego.row - rc); r <= std::min(g.rows - 1, ego.row + rc); r += 2) {
+      for (int c = std::max(0, ego.col - rc); c <= std::min(g.cols - 1, ego.col + rc); c += 2) {
+        const float h = lo[static_cast<std::size_t>(r) * g.cols + c];
+        if (h != kNone && std::abs(h) < 1.f) near.push_back(h);
+      }
+    }
+    if (near.size() >= 50) {
+      auto q = near.begin() + static_cast<std::ptrdiff_t>(near.size() / 4);
+      std::nth_element(near.begin(), q, near.end());
+      plane.c = *q;
+    }
+  }
+  for (int it = 0; it < iterations; ++it) {
+    const double f = iterations == 1 ? 1.0 : static_cast<double>(it) / (iterations - 1);
+    const double radius = p.plane_radius_m * (0.25 + 0.75 * f);
+    const double band = p.plane_distance_m * (1.5 - 0.5 * f);
+    // Rows and columns within the radius; a stride keeps at most ~plane_max_points cells.
+    const int rad_cells = static_cast<int>(radius / res);
+    const double area = M_PI * rad_cells * rad_cells;
+    const int stride = std::max(1, static_cast<int>(std::sqrt(area / p.plane_max_points)));
+    double s[3][3] = {}, t[3] = {};
+    std::size_t used = 0;
+    for (int r = std::max(0, ego.row - rad_cells); r <= std::min(g.rows - 1, ego.row + rad_cells);
+         r += stride) {
+      const double x = g.front_m - (r + 0.5) * res;
+      for (int c = std::max(0, ego.col - rad_cells); c <= std::min(g.cols - 1, ego.col + rad_cells);
+           c += stride) {
+        const float h = lo[static_cast<std::size_t>(r) * g.cols + c];
+        if (h == kNone) continue;
+        const double y = g.left_m - (c + 0.5) * res;
+        if (x * x + y * y > radius * radius) continue;
+        const double e = h - (plane.a * x + plane.b * y + plane.c);
+        if (e < -2.0 * band || e > band) continue;
+        const double v[3] = {x, y, 1.0};
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) s[i][j] += v[i] * v[j];
+          t[i] += v[i] * h;
+        }
+        ++used;
+      }
+    }
+    if (used < 50) break;
+    // Cramer's rule on the 3 x 3 normal equations.
+    auto det3 = [](const double m[3][3]) {
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    const double d = det3(s);
+    if (!(std::abs(d) > 1e-9)) break;
+    double sol[3];
+    for (int k = 0; k < 3; ++k) {
+      double m[3][3];
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m[i][j] = j == k ? t[i] : s[i][j];
+      }
+      sol[k] = det3(m) / d;
+    }
+    if (std::hypot(sol[0], sol[1]) > std::tan(15.0 * M_PI / 180.0)) break;
+    plane = {sol[0], sol[1], sol[2]};
+  }
   return plane;
+}
+
+// Cell classes; 0 = unobserved. Only kGround is drivable.
+enum : std::uint8_t { kUnobserved = 0, kGround = 1, kRaised = 2, kObstacle = 3 };
+
+// Scratch buffers reused between calls of a thread (no page faults per frame).
+struct Workspace {
+  std::vector<float> lo, hi, tmp;
+  std::vector<std::uint8_t> cls, aux;
+  std::vector<std::uint16_t> dist;
+  std::vector<std::int32_t> removed;
+  std::vector<std::array<int, 2>> disc;  // offsets within disc_radius, nearest first
+  int disc_radius = -1;
+  // Runs of equal class along the rows: start column, end column (exclusive), row, class, and a
+  // union-find parent; run_of_row[r] = index of the first run of row r (size rows + 1).
+  struct Run {
+    std::int32_t c0, c1, row, parent;
+    std::uint8_t cls;
+  };
+  std::vector<Run> runs;
+  std::vector<std::int32_t> run_of_row, size;
+};
+
+// Every unobserved cell within `radius` cells of an observed one takes the class of the nearest
+// observed cell, as the label padding's fill from the nearest label. Distances are the 3-4
+// chamfer metric (two raster passes; within 6 % of the Euclidean distance). Each cell holds
+// 4 * distance + class in 16 bits, so one offer is one addition and one minimum (equal
+// distances go to the lower class, ground first, as the label fill's scan order mostly does).
+void fillFromNearest(std::uint8_t* cls, int rows, int cols, int radius, Workspace* w) {
+  if (radius <= 0) return;
+  const std::size_t n = static_cast<std::size_t>(rows) * cols;
+  constexpr std::uint16_t kFar = 4 * 16000;  // + 4 * 4 still fits std::uint16_t
+  constexpr std::uint16_t kAxis = 4 * 3, kDiagonal = 4 * 4;
+  std::vector<std::uint16_t>& d = w->dist;
+  d.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    d[k] = cls[k] == kUnobserved ? kFar : static_cast<std::uint16_t>(cls[k]);
+  }
+  auto offer = [](std::uint16_t& to, std::uint16_t from, std::uint16_t step) {
+    to = std::min(to, static_cast<std::uint16_t>(from + step));
+  };
+  // Forward pass: the three cells above and the one to the left; backward: below and right.
+  // The first and last columns are done apart (cols >= 2; a single column only needs the
+  // vertical offers).
+  const bool wide = cols >= 2;
+  for (int r = 0; r < rows; ++r) {
+    std::uint16_t* dr = &d[static_cast<std::size_t>(r) * cols];
+    if (r > 0 && !wide) offer(dr[0], dr[-1], kAxis);
+    if (r > 0 && wide) {
+      const std::uint16_t* du = dr - cols;
+      offer(dr[0], du[0], kAxis);
+      offer(dr[0], du[1], kDiagonal);
+      for (int c = 1; c + 1 < cols; ++c) {
+        std::uint16_t x = dr[c];
+        offer(x, du[c], kAxis);
+        offer(x, du[c - 1], kDiagonal);
+        offer(x, du[c + 1], kDiagonal);
+        dr[c] = x;
+      }
+      offer(dr[cols - 1], du[cols - 1], kAxis);
+      offer(dr[cols - 1], du[cols - 2], kDiagonal);
+    }
+    for (int c = 1; c < cols; ++c) offer(dr[c], dr[c - 1], kAxis);
+  }
+  for (int r = rows - 1; r >= 0; --r) {
+    std::uint16_t* dr = &d[static_cast<std::size_t>(r) * cols];
+    if (r + 1 < rows && !wide) offer(dr[0], dr[1], kAxis);
+    if (r + 1 < rows && wide) {
+      const std::uint16_t* dd = dr + cols;
+      offer(dr[0], dd[0], kAxis);
+      offer(dr[0], dd[1], kDiagonal);
+      for (int c = 1; c + 1 < cols; ++c) {
+        std::uint16_t x = dr[c];
+        offer(x, dd[c], kAxis);
+        offer(x, dd[c - 1], kDiagonal);
+        offer(x, dd[c + 1], kDiagonal);
+        dr[c] = x;
+      }
+      offer(dr[cols - 1], dd[cols - 1], kAxis);
+      offer(dr[cols - 1], dd[cols - 2], kDiagonal);
+    }
+    for (int c = cols - 2; c >= 0; --c) offer(dr[c], dr[c + 1], kAxis);
+  }
+  // Cells beyond the radius stay unobserved.
+  const int reach = 3 * radius;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (cls[k] == kUnobserved && (d[k] >> 2) <= reach) {
+      cls[k] = static_cast<std::uint8_t>(d[k] & 3);
+    }
+  }
+}
+
+// Runs of equal, observed class per row, joined by union-find with the 4-connected runs of the
+// row above: the connected components of the class image. Returns the root of every run in
+// w->runs[i].parent and the cell count per root in w->size.
+void labelRuns(const std::uint8_t* cls, int rows, int cols, Workspace* w) {
+  auto& runs = w->runs;
+  runs.clear();
+  w->run_of_row.assign(static_cast<std::size_t>(rows) + 1, 0);
+  for (int r = 0; r < rows; ++r) {
+    w->run_of_row[static_cast<std::size_t>(r)] = static_cast<std::int32_t>(runs.size());
+    const std::uint8_t* row = cls + static_cast<std::size_t>(r) * cols;
+    for (int c = 0; c < cols;) {
+      const std::uint8_t v = row[c];
+      int e = c + 1;
+      while (e < cols && row[e] == v) ++e;
+      if (v != kUnobserved) {
+        runs.push_back({c, e, r, static_cast<std::int32_t>(runs.size()), v});
+      }
+      c = e;
+    }
+  }
+  w->run_of_row[static_cast<std::size_t>(rows)] = static_cast<std::int32_t>(runs.size());
+  auto find = [&runs](std::int32_t i) {
+    while (runs[i].parent != i) {
+      runs[i].parent = runs[runs[i].parent].parent;
+      i = runs[i].parent;
+    }
+    return i;
+  };
+  for (int r = 1; r < rows; ++r) {
+    std::int32_t a = w->run_of_row[r - 1];
+    const std::int32_t a_end = w->run_of_row[r];
+    const std::int32_t b_end = w->run_of_row[r + 1];
+    for (std::int32_t b = a_end; b < b_end; ++b) {
+      // Runs of the row above overlapping [c0, c1) in columns.
+      while (a < a_end && runs[a].c1 <= runs[b].c0) ++a;
+      for (std::int32_t q = a; q < a_end && runs[q].c0 < runs[b].c1; ++q) {
+        if (runs[q].cls != runs[b].cls) continue;
+        const std::int32_t x = find(q), y = find(b);
+        if (x != y) runs[std::max(x, y)].parent = std::min(x, y);
+      }
+    }
+  }
+  w->size.assign(runs.size(), 0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::int32_t root = find(static_cast<std::int32_t>(i));
+    runs[i].parent = root;
+    w->size[static_cast<std::size_t>(root)] += runs[i].c1 - runs[i].c0;
+  }
+}
+
+// 4-connected same-class regions of fewer than min_cells cells become unobserved; their cells
+// are appended to *removed.
+void removeSmallRegions(std::uint8_t* cls, int rows, int cols, int min_cells,
+                        std::vector<std::int32_t>* removed, Workspace* w) {
+  labelRuns(cls, rows, cols, w);
+  for (const auto& run : w->runs) {
+    if (w->size[static_cast<std::size_t>(run.parent)] >= min_cells) continue;
+    for (int c = run.c0; c < run.c1; ++c) {
+      const std::int32_t k = run.row * cols + c;
+      cls[k] = kUnobserved;
+      removed->push_back(k);
+    }
+  }
+}
+
+// The second fill of the label padding, which only reaches the removed cells (every other cell
+// within the radius of an observed one was filled before): each takes the class of the nearest
+// observed cell within `radius`, searched over the disc's offsets in order of distance.
+void refillRemoved(std::uint8_t* cls, int rows, int cols, int radius,
+                   const std::vector<std::int32_t>& removed, Workspace* w) {
+  if (radius <= 0 || removed.empty()) return;
+  if (w->disc_radius != radius) {
+    w->disc.clear();
+    for (int dr = -radius; dr <= radius; ++dr) {
+      for (int dc = -radius; dc <= radius; ++dc) {
+        if (dr * dr + dc * dc <= radius * radius) w->disc.push_back({dr, dc});
+      }
+    }
+    std::stable_sort(w->disc.begin(), w->disc.end(), [](const auto& x, const auto& y) {
+      return x[0] * x[0] + x[1] * x[1] < y[0] * y[0] + y[1] * y[1];
+    });
+    w->disc_radius = radius;
+  }
+  std::vector<std::uint8_t>& to = w->aux;
+  to.assign(removed.size(), kUnobserved);
+  for (std::size_t i = 0; i < removed.size(); ++i) {
+    const int r = removed[i] / cols, c = removed[i] % cols;
+    for (const auto& d : w->disc) {
+      const int nr = r + d[0], nc = c + d[1];
+      if (nr < 0 || nc < 0 || nr >= rows || nc >= cols) continue;
+      const std::uint8_t v = cls[nr * cols + nc];
+      if (v != kUnobserved) {
+        to[i] = v;
+        break;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < removed.size(); ++i) cls[removed[i]] = to[i];
+}
+
+// The 4-connected ground region holding `seed`, or the one of the ground cell nearest to it.
+Mask groundRegionNear(const std::uint8_t* cls, const core::GridGeometry& g, core::CellIndex seed,
+                      Workspace* w) {
+  Mask out(g, 0);
+  const int rows = g.rows, cols = g.cols;
+  std::int32_t start = -1;
+  if (g.contains(seed) && cls[g.linearIndex(seed)] == kGround) {
+    start = static_cast<std::int32_t>(g.linearIndex(seed));
+  } else {
+    // Nearest ground cell by growing square rings (Euclidean within the first ring that hits).
+    const int max_ring = std::max(rows, cols);
+    for (int ring = 1; ring <= max_ring && start < 0; ++ring) {
+      long best = -1;
+      for (int r = seed.row - ring; r <= seed.row + ring; ++r) {
+        if (r < 0 || r >= rows) continue;
+        const bool edge = r == seed.row - ring || r == seed.row + ring;
+        for (int c = seed.col - ring; c <= seed.col + ring; c += edge ? 1 : 2 * ring) {
+          if (c < 0 || c >= cols || cls[r * cols + c] != kGround) continue;
+          const long d = static_cast<long>(r - seed.row) * (r - seed.row) +
+                         static_cast<long>(c - seed.col) * (c - seed.col);
+          if (best < 0 || d < best) best = d, start = r * cols + c;
+        }
+      }
+    }
+    if (start < 0) return out;
+  }
+  labelRuns(cls, rows, cols, w);
+  // The run holding the start cell, then every run with its root.
+  const int sr = start / cols, sc = start % cols;
+  std::int32_t root = -1;
+  for (std::int32_t i = w->run_of_row[sr]; i < w->run_of_row[sr + 1]; ++i) {
+    if (w->runs[i].c0 <= sc && sc < w->runs[i].c1) root = w->runs[i].parent;
+  }
+  std::uint8_t* o = out.data();
+  for (const auto& run : w->runs) {
+    if (run.parent != root) continue;
+    std::fill(o + static_cast<std::ptrdiff_t>(run.row) * cols + run.c0,
+              o + static_cast<std::ptrdiff_t>(run.row) * cols + run.c1, std::uint8_t{1});
+  }
+  return out;
 }
 
 }  // namespace
@@ -99,115 +371,125 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
   ORFIELD_RETURN_IF_ERROR(bev.validate());
   ORFIELD_RETURN_IF_ERROR(p.validate());
   const core::GridGeometry& g = bev.geometry;
-  const double lift = bev.sensor_height_m;
-  const Plane plane = fitGround(cloud, lift, p);
-
-  // Per cell: lowest and highest point above the plane (below the clearance), and the mean
-  // height of the near-ground points.
+  const int rows = g.rows, cols = g.cols;
   const std::size_t n = g.cellCount();
-  const float inf = std::numeric_limits<float>::infinity();
-  std::vector<float> lo(n, inf), hi(n, -inf), gsum(n, 0.f);
-  std::vector<std::uint16_t> gcount(n, 0);
+  const float lift = static_cast<float>(bev.sensor_height_m);
+  thread_local Workspace w;
+
+  // One pass over the points: per cell the lowest point and the highest one below the
+  // clearance (h = z + sensor height; the clearance is taken above the nominal ground h = 0).
+  std::vector<float>& lo = w.lo;
+  std::vector<float>& hi = w.hi;
+  lo.assign(n, kNone);
+  hi.assign(n, -kNone);
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
+  const float front = static_cast<float>(g.front_m), left = static_cast<float>(g.left_m);
+  const float frows = static_cast<float>(rows), fcols = static_cast<float>(cols);
+  const float h_min = static_cast<float>(bev.z_min_m);
+  const float h_max = static_cast<float>(bev.z_max_m);
+  const float clearance = static_cast<float>(p.clearance_m);
   for (const auto& q : cloud.points) {
-    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
-    const float rr = (static_cast<float>(g.front_m) - q.x) * inv_res;
-    const float cc = (static_cast<float>(g.left_m) - q.y) * inv_res;
-    if (!(rr >= 0.f && cc >= 0.f) || rr >= g.rows || cc >= g.cols) continue;
-    const std::size_t k = static_cast<std::size_t>(rr) * g.cols + static_cast<std::size_t>(cc);
-    const float h = static_cast<float>(q.z + lift - plane.height(q.x, q.y));
-    if (h > p.clearance_m) continue;
+    const float rr = (front - q.x) * inv_res, cc = (left - q.y) * inv_res;
+    const float h = q.z + lift;
+    // NaN fails every comparison and drops out here.
+    if (!(rr >= 0.f && cc >= 0.f && rr < frows && cc < fcols && h >= h_min && h <= h_max)) continue;
+    const std::size_t k = static_cast<std::size_t>(rr) * cols + static_cast<std::size_t>(cc);
     lo[k] = std::min(lo[k], h);
-    hi[k] = std::max(hi[k], h);
-    if (h < p.obstacle_height_m) {
-      gsum[k] += h;
-      if (gcount[k] < 65535) ++gcount[k];
-    }
+    if (h <= clearance) hi[k] = std::max(hi[k], h);
   }
-  Mask ground(g, 0), obstacle(g, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (hi[k] == -inf) continue;
-    if (hi[k] >= p.obstacle_height_m || hi[k] - lo[k] > p.max_step_m ||
-        std::abs(lo[k]) > p.obstacle_height_m) {
-      obstacle.data()[k] = 1;
-    } else {
-      ground.data()[k] = 1;
-    }
-  }
-  // Height-step / slope test between 8-neighbouring ground cells: both sides of a curb go.
-  const double max_dh =
-      std::max(p.max_step_m, g.resolution_m * std::tan(p.max_slope_deg * M_PI / 180.0));
-  Mask step(g, 0);
-  for (int r = 0; r < g.rows; ++r) {
-    for (int c = 0; c < g.cols; ++c) {
-      const std::size_t k = static_cast<std::size_t>(r) * g.cols + c;
-      if (!ground.data()[k]) continue;
-      const float hk = gsum[k] / std::max<float>(1.f, gcount[k]);
-      static constexpr int kHalf[4][2] = {
-          {0, 1}, {1, -1}, {1, 0}, {1, 1}};  // the other half is symmetric
-      for (const auto& d : kHalf) {
-        const int nr = r + d[0], nc = c + d[1];
-        if (nr >= g.rows || nc < 0 || nc >= g.cols) continue;
-        const std::size_t nk = static_cast<std::size_t>(nr) * g.cols + nc;
-        if (!ground.data()[nk]) continue;
-        const float hn = gsum[nk] / std::max<float>(1.f, gcount[nk]);
-        if (std::abs(hn - hk) > max_dh) step.data()[k] = step.data()[nk] = 1;
+  const Plane plane = fitGround(lo, g, p);
+
+  // Heights above the ground plane, then the per-cell classes: obstacle (a point higher than
+  // obstacle_height), raised (the lowest point more than max_step above the ground or 2
+  // max_step below it, or a step inside the cell), ground.
+  std::vector<std::uint8_t>& cls = w.cls;
+  cls.assign(n, kUnobserved);
+  const float step = static_cast<float>(p.max_step_m);
+  const float obstacle = static_cast<float>(p.obstacle_height_m);
+  for (int r = 0; r < rows; ++r) {
+    const double x = g.front_m - (r + 0.5) * g.resolution_m;
+    const float row_ground = static_cast<float>(plane.a * x + plane.c);
+    const float dy = static_cast<float>(plane.b * g.resolution_m);
+    float ground = row_ground + static_cast<float>(plane.b * (g.left_m - 0.5 * g.resolution_m));
+    for (int c = 0; c < cols; ++c, ground -= dy) {
+      const std::size_t k = static_cast<std::size_t>(r) * cols + c;
+      if (lo[k] == kNone) continue;
+      lo[k] -= ground;
+      hi[k] -= ground;
+      if (hi[k] >= obstacle) {
+        cls[k] = kObstacle;
+      } else if (hi[k] == -kNone) {
+        cls[k] = kRaised;  // only overhanging points (canopy, signs): the ground is not seen
+      } else if (lo[k] > step || lo[k] < -2.f * step || hi[k] - lo[k] > step) {
+        cls[k] = kRaised;
+      } else {
+        cls[k] = kGround;
       }
     }
   }
-  for (std::size_t k = 0; k < n; ++k) {
-    if (step.data()[k]) ground.data()[k] = 0, obstacle.data()[k] = 1;
+  // Height-step and slope tests between ground cells: the higher side of a step larger than
+  // max_step to an observed 8-neighbour, and cells where the lowest points rise faster than
+  // max_slope over +-2 cells (rows or columns), are raised.
+  const float max_rise =
+      static_cast<float>(4.0 * g.resolution_m * std::tan(p.max_slope_deg * M_PI / 180.0));
+  // Minimum of the lowest points over 3 columns, then over 3 rows (unobserved = +inf).
+  std::vector<float>& m3 = w.tmp;
+  m3.resize(n);
+  for (int r = 0; r < rows && cols >= 2; ++r) {
+    const float* l = &lo[static_cast<std::size_t>(r) * cols];
+    float* m = &m3[static_cast<std::size_t>(r) * cols];
+    m[0] = std::min(l[0], l[1]);
+    for (int c = 1; c + 1 < cols; ++c) m[c] = std::min(std::min(l[c - 1], l[c]), l[c + 1]);
+    m[cols - 1] = std::min(l[cols - 2], l[cols - 1]);
   }
-  // Closing of the ground cells over unobserved cells (scan-line gaps), never over obstacles.
-  Mask free = ground;
-  if (p.close_radius_cells > 0) {
-    const float rad = static_cast<float>(p.close_radius_cells) + 0.01f;
-    Mask not_ground(g, 0);
-    for (std::size_t k = 0; k < n; ++k) not_ground.data()[k] = ground.data()[k] ? 0 : 1;
-    // On non-ground cells: the distance to the nearest ground cell.
-    const core::Grid<float> d_ground = maskDistance(not_ground);
-    Mask dilated(g, 0);
-    for (std::size_t k = 0; k < n; ++k) {
-      dilated.data()[k] = (ground.data()[k] || d_ground.data()[k] <= rad) ? 1 : 0;
-    }
-    // Erosion of the dilation: on dilated cells, the distance to the nearest non-dilated one.
-    const core::Grid<float> d_out = maskDistance(dilated);
-    for (std::size_t k = 0; k < n; ++k) {
-      if (!obstacle.data()[k] && dilated.data()[k] && d_out.data()[k] > rad) free.data()[k] = 1;
-    }
-  }
-  // Unobserved cells (scan-line gaps, far range) take the class of the nearest observed cell
-  // within fill_radius_cells, like the label padding does for unlabelled cells.
-  if (p.fill_radius_cells > 0) {
-    Mask unobserved(g, 0);
-    for (std::size_t k = 0; k < n; ++k) {
-      unobserved.data()[k] = (ground.data()[k] || obstacle.data()[k]) ? 0 : 1;
-    }
-    core::Grid<std::int32_t> nearest;
-    const core::Grid<float> d = maskDistance(unobserved, &nearest);
-    const float rad = static_cast<float>(p.fill_radius_cells) + 0.01f;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::int32_t q = nearest.data()[k];
-      if (unobserved.data()[k] && q >= 0 && d.data()[k] <= rad && ground.data()[q])
-        free.data()[k] = 1;
+  for (int r = 2; r + 2 < rows; ++r) {
+    const std::size_t k0 = static_cast<std::size_t>(r) * cols;
+    const float* l = &lo[k0];
+    const float* up2 = l - 2 * cols;
+    const float* dn2 = l + 2 * cols;
+    const float* mu = &m3[k0 - cols];
+    const float* mm = &m3[k0];
+    const float* md = &m3[k0 + cols];
+    std::uint8_t* cr = &cls[k0];
+    for (int c = 2; c + 2 < cols; ++c) {
+      const float lowest = std::min(std::min(mu[c], mm[c]), md[c]);
+      const bool step_up = l[c] - step > lowest;
+      const bool rows_seen = up2[c] != kNone && dn2[c] != kNone;
+      const bool cols_seen = l[c - 2] != kNone && l[c + 2] != kNone;
+      const bool steep = (rows_seen && std::abs(dn2[c] - up2[c]) > max_rise) ||
+                         (cols_seen && std::abs(l[c + 2] - l[c - 2]) > max_rise);
+      cr[c] = (cr[c] == kGround && (step_up || steep)) ? std::uint8_t{kRaised} : cr[c];
     }
   }
+
+  // The label padding on these classes: unobserved cells near the ego are ground (the blind
+  // circle under the sensor), unobserved cells take the nearest observed class within
+  // fill_radius, small regions are dropped and filled again, the ground region of the ego.
   const core::CellIndex ego = g.egoCell();
   const int pr = p.ego_pad_radius_cells;
-  for (int r = ego.row - pr; r <= ego.row + pr; ++r) {
-    for (int c = ego.col - pr; c <= ego.col + pr; ++c) {
-      if (!g.contains({r, c}) ||
-          (r - ego.row) * (r - ego.row) + (c - ego.col) * (c - ego.col) > pr * pr) {
-        continue;
+  for (int r = std::max(0, ego.row - pr); r <= std::min(rows - 1, ego.row + pr); ++r) {
+    for (int c = std::max(0, ego.col - pr); c <= std::min(cols - 1, ego.col + pr); ++c) {
+      const std::size_t k = static_cast<std::size_t>(r) * cols + c;
+      if ((r - ego.row) * (r - ego.row) + (c - ego.col) * (c - ego.col) <= pr * pr &&
+          cls[k] == kUnobserved) {
+        cls[k] = kGround;
       }
-      if (!obstacle.at(r, c)) free.at(r, c) = 1;
     }
   }
-  for (std::size_t k = 0; k < n; ++k) {
-    if (obstacle.data()[k]) free.data()[k] = 0;
+  // The label padding fills twice (before and after the cleaning), the second time from the
+  // cells filled the first time: its reach is twice the radius. One fill of twice the radius,
+  // the cleaning, then the refill of the cleaned cells does the same in one distance pass.
+  const int reach = 2 * p.fill_radius_cells;
+  fillFromNearest(cls.data(), rows, cols, reach, &w);
+  w.removed.clear();
+  removeSmallRegions(cls.data(), rows, cols, kMinRegionCells, &w.removed, &w);
+  refillRemoved(cls.data(), rows, cols, reach, w.removed, &w);
+  if (!p.connected_to_ego) {
+    Mask free(g, 0);
+    for (std::size_t k = 0; k < n; ++k) free.data()[k] = cls[k] == kGround;
+    return free;
   }
-  if (!p.connected_to_ego) return free;
-  return componentNear(free, ego);
+  return groundRegionNear(cls.data(), g, ego, &w);
 }
 
 }  // namespace orfield::observe

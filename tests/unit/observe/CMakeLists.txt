@@ -6,6 +6,7 @@ orfield_add_test(observe_test SOURCES
   curve_test.cpp
   distance_transform_test.cpp
   free_space_test.cpp
+  free_space_geometric_test.cpp
   observer_test.cpp
   training_labels_test.cpp
   field_source_common_test.cpp
