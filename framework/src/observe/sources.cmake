@@ -1,6 +1,7 @@
 # framework/src/observe: the observation pipeline (BEV, aggregation, free space, route window,
-# curves, EDT / Dijkstra helpers, training labels, pictures). PCL is used by
-# free_space_geometric.cpp only, OpenCV by picture.cpp only.
+# curves, EDT / Dijkstra helpers, training labels, pictures). OpenCV is used by picture.cpp only.
+# (The geometric free space works on BEV cells without PCL: 5 ms instead of PCL's 31 ms per
+# frame, docs/fields.md; orfield_find_pcl() stays available to plugins.)
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/bev_raster.cpp
   ${CMAKE_CURRENT_LIST_DIR}/route_window.cpp
@@ -22,8 +23,7 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/render.cpp
   ${CMAKE_CURRENT_LIST_DIR}/field_source_common.cpp
 )
-orfield_find_pcl()
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-target_link_libraries(orfield_framework PRIVATE orfield::pcl nlohmann_json::nlohmann_json
+target_link_libraries(orfield_framework PRIVATE nlohmann_json::nlohmann_json
                       opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(orfield_framework SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
