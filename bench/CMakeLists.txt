@@ -5,7 +5,9 @@ find_package(benchmark REQUIRED)
 file(GLOB _orfield_benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
 foreach(_src IN LISTS _orfield_benches)
   get_filename_component(_name "${_src}" NAME_WE)
-  add_executable(${_name} "${_src}")
+  # common/allocator_setup.cpp: the CLI's allocator settings, so that a benchmark times what a
+  # run does.
+  add_executable(${_name} "${_src}" "${CMAKE_CURRENT_SOURCE_DIR}/common/allocator_setup.cpp")
   target_link_libraries(${_name} PRIVATE orfield::framework benchmark::benchmark)
   target_compile_definitions(${_name} PRIVATE
     ORFIELD_PLUGIN_BUILD_DIR="${ORFIELD_PLUGIN_OUTPUT_DIR}"

@@ -3,9 +3,11 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "orfield/core/allocator.hpp"
 #include "orfield/version.hpp"
 
 int main(int argc, char** argv) {
+  orfield::core::configureAllocator();  // per-frame grids: no page faults for every new one
   CLI::App app{
       "orfield: OSM-guided local planning with learned orientation fields.\n"
       "Plugins (field sources, planners, drivers) are loaded from shared libraries and "

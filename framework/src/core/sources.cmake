@@ -6,4 +6,5 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/pose.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path.cpp
   ${CMAKE_CURRENT_LIST_DIR}/point_cloud.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/allocator.cpp
 )

@@ -23,6 +23,7 @@ struct Scratch {
   core::Grid<std::uint8_t> outside;
   core::Grid<std::int32_t> nearest;
   core::OrField toward;
+  core::Grid<float> s_in;  // a caller's free-space EDT, copied (storage reused)
   std::vector<float> hs_in, hd_in, hs_out, hd_out, row;  // Sobel passes
 };
 
@@ -201,7 +202,12 @@ GradientField gradientField(const core::Grid<std::uint8_t>& free,
   dijkstraDirections(free, targets, out.dijkstra, &sc.toward);
 
   // S_in: EDT of free space (0 outside); S_out: EDT of the complement (0 inside).
-  core::Grid<float> s_in = maskDistance(free);
+  if (options.free_distance != nullptr && options.free_distance->geometry() == g) {
+    sc.s_in = *options.free_distance;
+  } else {
+    sc.s_in = maskDistance(free);
+  }
+  core::Grid<float>& s_in = sc.s_in;
   invertInto(free, &sc.outside);
   core::Grid<float> s_out = maskDistance(sc.outside, &sc.nearest);
   for (std::size_t k = 0; k < free.size(); ++k) {

@@ -39,13 +39,15 @@ core::Status TrainingLabelParams::validate() const {
 
 core::Grid<std::int32_t> frontierClusters(const core::Grid<std::uint8_t>& free,
                                           const core::Grid<std::uint8_t>& blind,
-                                          const TrainingLabelParams& p, int* count) {
+                                          const TrainingLabelParams& p, int* count,
+                                          core::Grid<float>* free_distance) {
   const core::GridGeometry& g = free.geometry();
   std::vector<int> blind_sizes;
   const core::Grid<std::int32_t> blind_ids = labelComponents(blind, false, &blind_sizes);
   thread_local core::Grid<std::int32_t> tls_nearest;  // storage kept between calls
   core::Grid<std::int32_t>& nearest = tls_nearest;
-  (void)maskDistance(free, &nearest);  // nearest non-free cell of every free cell
+  core::Grid<float> distance = maskDistance(free, &nearest);  // and the nearest non-free cell
+  if (free_distance != nullptr) *free_distance = std::move(distance);
   core::Grid<std::uint8_t> frontier(g, 0);
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
@@ -109,6 +111,7 @@ void warpSources(const core::GridGeometry& g, const Warp& w, std::vector<std::in
 // Per-thread buffers kept between calls.
 struct Scratch {
   std::vector<std::int32_t> warp_src;
+  core::Grid<float> free_distance;
 };
 
 Scratch& scratch() {
@@ -136,7 +139,9 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
 
   // Frontiers, the target one, and the first other frontier far enough along free space.
   int n_frontiers = 0;
-  const core::Grid<std::int32_t> clusters = frontierClusters(free, blind, p, &n_frontiers);
+  core::Grid<float>& free_distance = scratch().free_distance;  // reused by the label field
+  const core::Grid<std::int32_t> clusters =
+      frontierClusters(free, blind, p, &n_frontiers, &free_distance);
   std::vector<std::vector<core::CellIndex>> cells(n_frontiers + 1);
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
@@ -187,7 +192,9 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
       s.route.points.push_back(warp.forward(q));
     }
     // Label field towards the target frontier, its mask, then warped like everything else.
-    const GradientField label = gradientField(free, cells[target]);
+    GradientFieldOptions label_options;
+    label_options.free_distance = &free_distance;
+    const GradientField label = gradientField(free, cells[target], label_options);
     const Eigen::Matrix2f lin = [&] {
       Eigen::Matrix2f f = Eigen::Matrix2f::Identity();
       if (warp.flip) f(1, 1) = -1.f;

@@ -41,6 +41,8 @@ struct GradientField {
 struct GradientFieldOptions {
   float ridge_epsilon = 1e-3f;  // |5x5 Sobel| below this (per unit EDT) is a ridge
   bool fill_ridges = true;      // ridges take the Dijkstra direction (else length 0)
+  // maskDistance(free) when the caller already has it (it is not computed again); null: computed.
+  const core::Grid<float>* free_distance = nullptr;
 };
 
 // Gr.: the perpendicular of the 5 x 5 Sobel gradient of the free-space EDT, flipped to agree

@@ -34,11 +34,12 @@ struct ORFIELD_API TrainingLabelParams {
   core::Status validate() const;
 };
 
-// Frontier clusters: id >= 1 per cell, 0 elsewhere; `blind` = cells never observed.
+// Frontier clusters: id >= 1 per cell, 0 elsewhere; `blind` = cells never observed. When
+// `free_distance` is given it receives maskDistance(free), computed on the way.
 ORFIELD_API core::Grid<std::int32_t> frontierClusters(const core::Grid<std::uint8_t>& free,
                                                       const core::Grid<std::uint8_t>& blind,
-                                                      const TrainingLabelParams& params,
-                                                      int* count);
+                                                      const TrainingLabelParams& params, int* count,
+                                                      core::Grid<float>* free_distance = nullptr);
 
 struct TrainingSample {
   BevGrid bev;                     // 3 channels, augmented
