@@ -1,8 +1,8 @@
 // Procedural town: a seeded road graph (grid with jitter, curved edges, T/X/Y junctions, dead
-// ends, roundabouts) with lanes, parking lanes, sidewalks behind curbs, buildings, trees, poles, fences and
-// parked cars, as a labelled triangle mesh in the local ENU map frame [m]. Labels are SemanticKITTI
-// ids (road 40, parking 44, sidewalk 48, building 50, fence 51, vegetation 70, trunk 71,
-// terrain 72, pole 80, car 10).
+// ends, roundabouts) with lanes, parking lanes, sidewalks behind curbs, buildings, trees, poles,
+// fences and parked cars, as a labelled triangle mesh in the local ENU map frame [m]. Labels are
+// SemanticKITTI ids (road 40, parking 44, sidewalk 48, building 50, fence 51, vegetation 70, trunk
+// 71, terrain 72, pole 80, car 10).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
