@@ -36,6 +36,10 @@ if(ORFIELD_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
 endif()
+# Real KITTI/OSM data beside the repository; tests that need it (plugin tests included, so it is
+# set before plugins/) skip when it is absent.
+set(ORFIELD_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Real KITTI/OSM data; tests that need it skip when it is absent")
 
 add_subdirectory(framework)
 add_subdirectory(plugins)

@@ -2,8 +2,7 @@
 # folder has a CMakeLists.txt that calls orfield_add_test(). Plugin tests sit in their plugin's
 # folder. conformance/ runs one battery against every plugin the build produces.
 
-set(ORFIELD_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Real KITTI/OSM data; tests that need it skip when it is absent")
+# ORFIELD_SHARED_DATA_DIR (real KITTI/OSM data) is set by the top-level CMakeLists.txt.
 
 # Every bundled plugin, so that tests which load plugins run after they are built.
 get_property(ORFIELD_PLUGIN_TYPES GLOBAL PROPERTY ORFIELD_PLUGIN_TYPES)
