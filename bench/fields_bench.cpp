@@ -5,9 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <fstream>
 #include <random>
 
+#include "orfield/io/kitti_scan.hpp"
 #include "orfield/log/logging.hpp"
 #include "orfield/observe/bev_raster.hpp"
 #include "orfield/observe/curve.hpp"
@@ -39,14 +39,8 @@ const core::PointCloud& scan() {
   static const core::PointCloud cloud = [] {
     const fs::path bin =
         fs::path(ORFIELD_SOURCE_DIR) / "../shared/data/kitti/sequences/00/velodyne/000000.bin";
-    core::PointCloud c;
-    std::ifstream in(bin, std::ios::binary | std::ios::ate);
-    if (in) {
-      c.points.resize(static_cast<std::size_t>(in.tellg()) / sizeof(core::PointXYZI));
-      in.seekg(0);
-      in.read(reinterpret_cast<char*>(c.points.data()),
-              static_cast<std::streamsize>(c.points.size() * sizeof(core::PointXYZI)));
-    }
+    auto read = io::readVelodyneBin(bin);  // the project's reader (absent file: empty)
+    core::PointCloud c = read ? std::move(read.value()) : core::PointCloud{};
     return c.points.size() > 1000 ? c : syntheticScan(120000);
   }();
   return cloud;

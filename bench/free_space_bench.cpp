@@ -5,10 +5,10 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <string>
 
+#include "orfield/io/kitti_scan.hpp"
 #include "orfield/observe/bev_raster.hpp"
 #include "orfield/observe/free_space.hpp"
 #include "orfield/sim/ego.hpp"
@@ -25,14 +25,8 @@ const core::PointCloud* kittiScan() {
   static const core::PointCloud cloud = [] {
     const fs::path bin =
         fs::path(ORFIELD_SOURCE_DIR) / "../shared/data/kitti/sequences/00/velodyne/000000.bin";
-    core::PointCloud c;
-    std::ifstream in(bin, std::ios::binary | std::ios::ate);
-    if (in) {
-      c.points.resize(static_cast<std::size_t>(in.tellg()) / sizeof(core::PointXYZI));
-      in.seekg(0);
-      in.read(reinterpret_cast<char*>(c.points.data()),
-              static_cast<std::streamsize>(c.points.size() * sizeof(core::PointXYZI)));
-    }
+    auto read = io::readVelodyneBin(bin);  // the project's reader (absent file: empty)
+    core::PointCloud c = read ? std::move(read.value()) : core::PointCloud{};
     return c;
   }();
   return cloud.points.size() > 1000 ? &cloud : nullptr;
