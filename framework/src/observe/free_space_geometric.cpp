@@ -172,45 +172,30 @@ void fillFromNearest(std::uint8_t* cls, int rows, int cols, int radius, Workspac
     to = std::min(to, static_cast<std::uint16_t>(from + step));
   };
   // Forward pass: the three cells above and the one to the left; backward: below and right.
-  // The first and last columns are done apart (cols >= 2; a single column only needs the
-  // vertical offers).
-  const bool wide = cols >= 2;
+  // Offers to row `dr` from the adjacent row `nb`, already final (above in the forward pass,
+  // below in the backward pass): straight across and the two diagonals.
+  auto fromRow = [&](std::uint16_t* dr, const std::uint16_t* nb) {
+    offer(dr[0], nb[0], kAxis);
+    if (cols < 2) return;
+    offer(dr[0], nb[1], kDiagonal);
+    for (int c = 1; c + 1 < cols; ++c) {
+      std::uint16_t x = dr[c];
+      offer(x, nb[c], kAxis);
+      offer(x, nb[c - 1], kDiagonal);
+      offer(x, nb[c + 1], kDiagonal);
+      dr[c] = x;
+    }
+    offer(dr[cols - 1], nb[cols - 1], kAxis);
+    offer(dr[cols - 1], nb[cols - 2], kDiagonal);
+  };
   for (int r = 0; r < rows; ++r) {
     std::uint16_t* dr = &d[static_cast<std::size_t>(r) * cols];
-    if (r > 0 && !wide) offer(dr[0], dr[-1], kAxis);
-    if (r > 0 && wide) {
-      const std::uint16_t* du = dr - cols;
-      offer(dr[0], du[0], kAxis);
-      offer(dr[0], du[1], kDiagonal);
-      for (int c = 1; c + 1 < cols; ++c) {
-        std::uint16_t x = dr[c];
-        offer(x, du[c], kAxis);
-        offer(x, du[c - 1], kDiagonal);
-        offer(x, du[c + 1], kDiagonal);
-        dr[c] = x;
-      }
-      offer(dr[cols - 1], du[cols - 1], kAxis);
-      offer(dr[cols - 1], du[cols - 2], kDiagonal);
-    }
+    if (r > 0) fromRow(dr, dr - cols);
     for (int c = 1; c < cols; ++c) offer(dr[c], dr[c - 1], kAxis);
   }
   for (int r = rows - 1; r >= 0; --r) {
     std::uint16_t* dr = &d[static_cast<std::size_t>(r) * cols];
-    if (r + 1 < rows && !wide) offer(dr[0], dr[1], kAxis);
-    if (r + 1 < rows && wide) {
-      const std::uint16_t* dd = dr + cols;
-      offer(dr[0], dd[0], kAxis);
-      offer(dr[0], dd[1], kDiagonal);
-      for (int c = 1; c + 1 < cols; ++c) {
-        std::uint16_t x = dr[c];
-        offer(x, dd[c], kAxis);
-        offer(x, dd[c - 1], kDiagonal);
-        offer(x, dd[c + 1], kDiagonal);
-        dr[c] = x;
-      }
-      offer(dr[cols - 1], dd[cols - 1], kAxis);
-      offer(dr[cols - 1], dd[cols - 2], kDiagonal);
-    }
+    if (r + 1 < rows) fromRow(dr, dr + cols);
     for (int c = cols - 2; c >= 0; --c) offer(dr[c], dr[c + 1], kAxis);
   }
   // Cells beyond the radius stay unobserved.
