@@ -48,8 +48,6 @@ const fs::path& datasetRoot() {
 
 class DriverConformance : public ::testing::TestWithParam<std::string> {
  protected:
-  ~DriverConformance() override = default;
-
   plugin::PluginContext context() {
     plugin::PluginContext ctx = defaultContext(GetParam());
     const plugin::PluginInfo& i = info(GetParam());

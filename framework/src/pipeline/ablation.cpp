@@ -344,7 +344,7 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
         }
         fields.emplace(id, std::move(fr));
       }
-      const bool draw = viz.wants(frame->sequence, frame->index);
+      const bool draw = viz.wants();
       for (int i = 0; i < pair_count; ++i) {
         ResultRecord& row = rows[i];
         row.category = category;
@@ -404,7 +404,6 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
     for (ResultRecord& r : rows) {
       r.times.read_ms = read_ms;
       r.times.frame_ms = frame_ms;
-      if (r.failed()) ++summary.failed_rows;
       jl += toJsonLine(r) + "\n";
       cl += toCsvLine(r, settings.metric.definition) + "\n";
     }
@@ -427,7 +426,6 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
   ORFIELD_RETURN_IF_ERROR(
       writeRecordFiles(options.out_dir, all->records, settings.metric.definition));
   summary.rows = static_cast<std::int64_t>(all->records.size());
-  summary.failed_rows = 0;
   for (const ResultRecord& r : all->records) summary.failed_rows += r.failed() ? 1 : 0;
   if (summary.driver_errors > 0) {
     info.notes.push_back(std::to_string(summary.driver_errors) +

@@ -75,7 +75,7 @@ std::string fileSafe(const std::string& name) {
 RunViz::RunViz(fs::path dir, int every, int max_frames)
     : dir_(std::move(dir)), every_(every), max_frames_(max_frames) {}
 
-bool RunViz::wants(const std::string&, std::int64_t) {
+bool RunViz::wants() {
   if (every_ <= 0 || drawn_ >= max_frames_) return false;
   const bool yes = (asked_++ % every_) == 0;
   if (yes) {

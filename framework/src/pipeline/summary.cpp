@@ -17,14 +17,13 @@ namespace {
 
 struct Metric {
   const char* name;
-  const char* tex;
   bool lower_is_better;
   double eval::MetricResult::*value;
 };
-const Metric kMetrics[] = {{"ADE", "ADE", true, &eval::MetricResult::ade_m},
-                           {"FDE", "FDE", true, &eval::MetricResult::fde_m},
-                           {"HitRate", "HitRate", false, &eval::MetricResult::hit_rate},
-                           {"Coverage", "Coverage", false, &eval::MetricResult::coverage}};
+const Metric kMetrics[] = {{"ADE", true, &eval::MetricResult::ade_m},
+                           {"FDE", true, &eval::MetricResult::fde_m},
+                           {"HitRate", false, &eval::MetricResult::hit_rate},
+                           {"Coverage", false, &eval::MetricResult::coverage}};
 
 struct Mean {
   double sum = 0.0;
@@ -219,7 +218,7 @@ core::Status writeSummaries(const std::filesystem::path& dir,
         md << "## " << m.name << " at " << radius << " (" << dname << ", "
            << (m.lower_is_better ? "lower" : "higher") << " is better)\n\n";
         markdownTable(md, t, info, m.lower_is_better, "sequence");
-        tex << "\\midrule\n\\multicolumn{" << info.pairs.size() + 1 << "}{c}{" << m.tex << "$_{"
+        tex << "\\midrule\n\\multicolumn{" << info.pairs.size() + 1 << "}{c}{" << m.name << "$_{"
             << static_cast<int>(kRadiiM[k]) << "m}"
             << (m.lower_is_better ? "\\downarrow" : "\\uparrow") << "$}\\\\\n\\midrule\n";
         for (const std::string& key : rowKeys(t)) {

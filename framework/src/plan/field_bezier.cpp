@@ -1,7 +1,5 @@
 #include "orfield/plan/field_bezier.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include "orfield/plan/bezier.hpp"
@@ -51,25 +49,10 @@ core::Status planFieldBezier(const plugin::PlanRequest& request, const FieldBezi
   }
   if (params.record_candidates) debug.candidates.reserve(ring.size());
 
-  // Candidates ahead first: the best one is usually near the start heading, and once it is
-  // known the energy walk of worse candidates stops early (FieldEnergy's bound). Ties go to the
-  // lower ring index, so the order does not change the result.
-  std::vector<std::size_t> order(ring.size());
-  std::vector<double> off(ring.size());
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    order[i] = i;
-    const Eigen::Vector2d d = field.geometry().centreOf(ring[i]) - p0;
-    off[i] = std::abs(std::atan2(t0.x() * d.y() - t0.y() * d.x(), t0.dot(d)));
-  }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return off[a] < off[b]; });
-
   double best = std::numeric_limits<double>::infinity();
-  std::size_t best_index = ring.size();
   core::Path curve;
   std::size_t scored = 0;
-  for (const std::size_t index : order) {
-    const core::CellIndex& cell = ring[index];
+  for (const core::CellIndex& cell : ring) {
     if (scored > 0 && scored % 32 == 0 && clock.ms() > request.time_budget_ms) break;
     const Eigen::Vector2d p3 = field.geometry().centreOf(cell);
     const Eigen::Vector2f f = field.at(cell);
@@ -80,9 +63,8 @@ core::Status planFieldBezier(const plugin::PlanRequest& request, const FieldBezi
                          params.segments);
     const double e = energy.path(curve, best);
     ++scored;
-    if (e < best || (e == best && index < best_index)) {
+    if (e < best) {
       best = e;
-      best_index = index;
       result->path = curve;
     }
     if (params.record_candidates) debug.candidates.push_back(curve);

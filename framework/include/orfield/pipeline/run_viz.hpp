@@ -26,8 +26,8 @@ class ORFIELD_API RunViz {
   // Panels for every `every`-th frame asked about (0 = none), at most `max_frames` frames.
   RunViz(std::filesystem::path dir, int every, int max_frames);
 
-  // Whether this frame gets panels (counts the frames asked about).
-  bool wants(const std::string& sequence, std::int64_t frame);
+  // Whether the next evaluated frame gets panels (counts the frames asked about).
+  bool wants();
   void drawPlan(const std::string& sequence, std::int64_t frame, const ResultRecord& row,
                 const core::OrField* field, const plugin::PlanResult& result,
                 const core::Observation& observation);
