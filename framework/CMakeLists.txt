@@ -29,3 +29,7 @@ target_link_libraries(orfield_framework
   PUBLIC Eigen3::Eigen Boost::headers spdlog::spdlog yaml-cpp
   PRIVATE ${CMAKE_DL_LIBS})
 orfield_set_warnings(orfield_framework)
+
+# The learned field (LibTorch) is a library of its own: framework/src/learn/CMakeLists.txt.
+find_package(Threads REQUIRED)
+add_subdirectory(src/learn)

@@ -14,7 +14,7 @@ PACKAGES=(
   # geodesy and OSM
   libgeographiclib-dev libosmium2-dev libprotozero-dev libexpat1-dev zlib1g-dev libbz2-dev
   # ray casting and learning
-  libembree-dev libtorch-dev
+  libembree-dev libtorch-dev libjemalloc-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools used by the test suite

@@ -6,6 +6,13 @@
 #include "orfield/core/allocator.hpp"
 #include "orfield/version.hpp"
 
+// jemalloc (linked when found, apps/orfield/CMakeLists.txt) reads this at start-up: keep freed
+// pages instead of returning them after 10 s (its default). With the default, LibTorch's
+// per-call buffers fault in again every training step: 8 samples/s instead of 32 for the lean
+// network (docs/deep-field.md). glibc ignores the symbol and gets configureAllocator() instead.
+extern "C" [[gnu::visibility("default")]] const char* malloc_conf =
+    "dirty_decay_ms:-1,muzzy_decay_ms:-1";
+
 int main(int argc, char** argv) {
   orfield::core::configureAllocator();  // per-frame grids: no page faults for every new one
   CLI::App app{

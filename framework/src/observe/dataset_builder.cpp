@@ -28,6 +28,29 @@ core::Status readKey(const YAML::Node& node, const std::string& section, const s
 
 }  // namespace
 
+core::Expected<TrainingLabelParams> labelParamsFromYaml(const YAML::Node& l,
+                                                        const std::string& origin) {
+  TrainingLabelParams p;
+  if (!l || l.IsNull()) return p;
+  if (!l.IsMap()) return core::invalidArgument(origin + ": labels must be a map");
+  for (const auto& kv : l) {
+    const std::string k = kv.first.as<std::string>();
+    double* dv = k == "min_route_m"          ? &p.min_route_m
+                 : k == "shift_m"            ? &p.shift_m
+                 : k == "rotation_noise_deg" ? &p.rotation_noise_deg
+                 : k == "p_augment"          ? &p.p_augment
+                 : k == "p_rotate"           ? &p.p_rotate
+                 : k == "p_flip"             ? &p.p_flip
+                 : k == "p_dropout"          ? &p.p_dropout
+                 : k == "dropout_fraction"   ? &p.dropout_fraction
+                                             : nullptr;
+    if (dv == nullptr) return core::invalidArgument(origin + ": labels." + k + " is not a known key");
+    ORFIELD_RETURN_IF_ERROR(readKey(l, "labels", k, dv).withContext(origin));
+  }
+  ORFIELD_RETURN_IF_ERROR(p.validate().withContext(origin));
+  return p;
+}
+
 core::Expected<DatasetConfig> DatasetConfig::fromFile(const std::filesystem::path& file) {
   auto root = config::loadYamlFile(file);
   if (!root) return root.status();
@@ -62,27 +85,36 @@ core::Expected<DatasetConfig> DatasetConfig::fromFile(const std::filesystem::pat
   auto obs = ObserverParams::fromYaml((*root)["observation"]);
   if (!obs) return obs.status().withContext(file.string());
   c.observation = *obs;
-  const YAML::Node l = (*root)["labels"];
-  if (l) {
-    TrainingLabelParams& p = c.labels;
-    for (const auto& kv : l) {
-      const std::string k = kv.first.as<std::string>();
-      double* dv = k == "min_route_m"          ? &p.min_route_m
-                   : k == "shift_m"            ? &p.shift_m
-                   : k == "rotation_noise_deg" ? &p.rotation_noise_deg
-                   : k == "p_augment"          ? &p.p_augment
-                   : k == "p_rotate"           ? &p.p_rotate
-                   : k == "p_flip"             ? &p.p_flip
-                   : k == "p_dropout"          ? &p.p_dropout
-                   : k == "dropout_fraction"   ? &p.dropout_fraction
-                                               : nullptr;
-      if (dv == nullptr)
-        return core::invalidArgument(file.string() + ": labels." + k + " is not a known key");
-      ORFIELD_RETURN_IF_ERROR(readKey(l, "labels", k, dv));
-    }
-    ORFIELD_RETURN_IF_ERROR(p.validate().withContext(file.string()));
-  }
+  auto labels = labelParamsFromYaml((*root)["labels"], file.string());
+  if (!labels) return labels.status();
+  c.labels = *labels;
   return c;
+}
+
+core::Expected<FrameTrainingInputs> frameTrainingInputs(const core::Frame& frame,
+                                                        const ObserverParams& params) {
+  if (!frame.ground_truth || frame.ground_truth->full_observation.empty()) {
+    return core::failedPrecondition("frame " + std::to_string(frame.index) +
+                                    " has no full observation for the training labels");
+  }
+  const BevParams& bev = params.bev;
+  FrameTrainingInputs in;
+  in.partial = rasterizeBev(frame.cloud, bev);
+  const core::PointCloud& full = frame.ground_truth->full_observation;
+  if (full.hasLabels()) {
+    in.free = freeSpaceFromLabels(rasterizeLabels(full, bev), params.label_free_space);
+  } else {
+    auto g = geometricFreeSpace(full, bev, params.geometric_free_space);
+    if (!g) return g.status();
+    in.free = std::move(g.value());
+  }
+  // Blind: cells the full observation never saw (no point) that are not free.
+  const BevGrid full_bev = rasterizeBev(full, bev);
+  in.blind = Mask(bev.geometry, 0);
+  for (std::size_t k = 0; k < in.blind.size(); ++k) {
+    in.blind.data()[k] = (full_bev.data()[k][2] == 0.f && !in.free.data()[k]) ? 1 : 0;
+  }
+  return in;
 }
 
 core::Expected<DatasetSummary> buildDataset(
@@ -109,22 +141,9 @@ core::Expected<DatasetSummary> buildDataset(
   for (std::size_t n = 0; n < frames.size(); ++n) {
     auto frame = loadSequenceFrame(*seq, static_cast<std::size_t>(frames[n]), {});
     if (!frame) return frame.status();
-    const BevGrid partial = rasterizeBev(frame->cloud, bev);
-    const core::PointCloud& full = frame->ground_truth->full_observation;
-    Mask free;
-    if (full.hasLabels()) {
-      free = freeSpaceFromLabels(rasterizeLabels(full, bev), c.observation.label_free_space);
-    } else {
-      auto g = geometricFreeSpace(full, bev, c.observation.geometric_free_space);
-      if (!g) return g.status();
-      free = std::move(g.value());
-    }
-    // Blind: cells the full observation never saw (no point) that are not free.
-    const BevGrid full_bev = rasterizeBev(full, bev);
-    Mask blind(bev.geometry, 0);
-    for (std::size_t k = 0; k < blind.size(); ++k) {
-      blind.data()[k] = (full_bev.data()[k][2] == 0.f && !free.data()[k]) ? 1 : 0;
-    }
+    auto inputs = frameTrainingInputs(*frame, c.observation);
+    if (!inputs) return inputs.status().withContext("frame " + std::to_string(frames[n]));
+    const auto& [partial, free, blind] = *inputs;
     for (int s = 0; s < c.samples_per_frame; ++s) {
       const auto t0 = std::chrono::steady_clock::now();
       auto sample = makeTrainingSample(partial, free, blind, c.labels, &rng);

@@ -31,6 +31,24 @@ struct ORFIELD_API DatasetConfig {
   static core::Expected<DatasetConfig> fromFile(const std::filesystem::path& file);
 };
 
+// Reads a `labels:` map over the defaults (null = defaults); unknown keys and bad values are
+// errors naming `origin` and the key.
+ORFIELD_API core::Expected<TrainingLabelParams> labelParamsFromYaml(const YAML::Node& node,
+                                                                    const std::string& origin);
+
+// What a training sample is made from, for one frame: the partial BEV (the current scan), the
+// full free space (labels when the full observation has them, else geometric) and the blind
+// cells (never observed by the full observation and not free).
+struct FrameTrainingInputs {
+  BevGrid partial;
+  Mask free;
+  Mask blind;
+};
+
+// From a frame whose ground truth holds the full observation (loadSequenceFrame gives one).
+ORFIELD_API core::Expected<FrameTrainingInputs> frameTrainingInputs(const core::Frame& frame,
+                                                                    const ObserverParams& params);
+
 struct DatasetSummary {
   std::size_t samples = 0;
   std::size_t with_route = 0;

@@ -1,0 +1,27 @@
+# orfield::learn (liborfield_learn.so): the DeepOrField network on LibTorch, its training
+# (`orfield train`) and inference (the `deep` field source). A library of its own so that only
+# what learns or infers loads LibTorch; its public headers (include/orfield/learn/) are
+# LibTorch-free, salsanext.hpp is the one private header that includes it.
+find_package(Torch REQUIRED)
+add_library(orfield_learn SHARED
+  network_spec.cpp
+  model_card.cpp
+  salsanext.cpp
+  field_model.cpp
+  sample_stream.cpp
+  train_config.cpp
+  trainer.cpp
+  loss_curve.cpp)
+add_library(orfield::learn ALIAS orfield_learn)
+set_target_properties(orfield_learn PROPERTIES
+  OUTPUT_NAME orfield_learn
+  EXPORT_NAME learn
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${ORFIELD_ABI_MAJOR})
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+target_link_libraries(orfield_learn
+  PUBLIC orfield::framework
+  PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+          opencv_imgcodecs Threads::Threads)
+target_include_directories(orfield_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+orfield_set_warnings(orfield_learn)

@@ -1,0 +1,145 @@
+#include "orfield/learn/field_model.hpp"
+
+#include <cmath>
+#include <mutex>
+
+#include "salsanext.hpp"
+
+namespace orfield::learn {
+
+struct FieldModel::Impl {
+  ModelCard card;
+  mutable net::OrFieldNet net{nullptr};
+  mutable std::mutex mutex;  // one forward at a time (the module is not re-entrant in eval)
+};
+
+FieldModel::FieldModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+FieldModel::FieldModel(FieldModel&&) noexcept = default;
+FieldModel& FieldModel::operator=(FieldModel&&) noexcept = default;
+FieldModel::~FieldModel() = default;
+
+const ModelCard& FieldModel::card() const { return impl_->card; }
+
+core::Expected<FieldModel> FieldModel::load(const std::filesystem::path& weights) {
+  if (!std::filesystem::exists(weights)) {
+    return core::notFound("model weights " + weights.string() + " do not exist");
+  }
+  auto card = ModelCard::read(ModelCard::cardPathFor(weights));
+  if (!card) return card.status();
+  auto impl = std::make_unique<Impl>();
+  impl->card = *card;
+  try {
+    impl->net = net::OrFieldNet(card->network);
+    torch::load(impl->net, weights.string());
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
+    return core::parseError("model weights " + weights.string() +
+                            " cannot be read as the card's network (" +
+                            card->network.architecture + ", base " +
+                            std::to_string(card->network.base_channels) + "): " + what);
+  }
+  impl->net->eval();
+  return FieldModel(std::move(impl));
+}
+
+core::Expected<std::vector<float>> FieldModel::inputOf(const core::Observation& obs) const {
+  const ModelCard& c = impl_->card;
+  ORFIELD_RETURN_IF_ERROR(c.checkGrid(obs.geometry));
+  const std::size_t n = obs.geometry.cellCount();
+  const NetworkSpec& spec = c.network;
+  if (obs.bev.size() != n) return core::invalidArgument("the observation has no BEV");
+  if (spec.reads(InputGroup::kInitial) &&
+      (!obs.initial_field || obs.initial_field->vectors().size() != n)) {
+    return core::failedPrecondition("the model reads the initial field; the observation has none");
+  }
+  if (spec.reads(InputGroup::kDistance) && (!obs.distance_map || obs.distance_map->size() != n)) {
+    return core::failedPrecondition("the model reads the distance map; the observation has none");
+  }
+  std::vector<float> in;
+  in.reserve(static_cast<std::size_t>(spec.inputChannels()) * n);
+  for (int ch : spec.channelIndices()) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const float v = ch < 3    ? obs.bev.data()[k][ch]
+                      : ch == 3 ? obs.initial_field->vectors().data()[k].x()
+                      : ch == 4 ? obs.initial_field->vectors().data()[k].y()
+                                : obs.distance_map->data()[k];
+      if (!std::isfinite(v)) {
+        static const char* kNames[] = {"BEV intensity", "BEV height", "BEV density",
+                                       "initial field x", "initial field y", "distance map"};
+        return core::invalidArgument(std::string("non-finite ") + kNames[ch] + " at cell (" +
+                                     std::to_string(k / obs.geometry.cols) + ", " +
+                                     std::to_string(k % obs.geometry.cols) + ")");
+      }
+      in.push_back(v);
+    }
+  }
+  return in;
+}
+
+core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<float>& input,
+                                                             int threads) const {
+  const ModelCard& c = impl_->card;
+  const std::size_t n = static_cast<std::size_t>(c.rows) * c.cols;
+  const std::size_t channels = static_cast<std::size_t>(c.network.inputChannels());
+  if (input.size() != channels * n) {
+    return core::invalidArgument("input has " + std::to_string(input.size()) + " values, the model "
+                                 "expects " + std::to_string(channels) + " x " +
+                                 std::to_string(c.rows) + " x " + std::to_string(c.cols));
+  }
+  if (threads < 1 || threads > 64)
+    return core::invalidArgument("threads = " + std::to_string(threads) + " must be in [1, 64]");
+  std::lock_guard lock(impl_->mutex);
+  try {
+    torch::set_num_threads(threads);
+    torch::NoGradGuard no_grad;
+    const torch::Tensor x =
+        torch::from_blob(const_cast<float*>(input.data()),
+                         {1, static_cast<long>(channels), c.rows, c.cols}, torch::kFloat32);
+    const torch::Tensor delta = impl_->net->forward(x).contiguous();
+    const float* p = delta.data_ptr<float>();
+    std::vector<float> out(p, p + n);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!std::isfinite(out[k])) return core::internalError("the network gave a non-finite output");
+    }
+    return out;
+  } catch (const std::exception& e) {
+    return core::internalError(std::string("network forward failed: ") + e.what());
+  }
+}
+
+core::Expected<core::OrField> FieldModel::predictField(const core::Observation& obs,
+                                                       int threads) const {
+  auto input = inputOf(obs);
+  if (!input) return input.status();
+  auto delta = predictOffset(*input, threads);
+  if (!delta) return delta.status();
+  if (!obs.initial_field) {  // a -initial model still rotates the initial field
+    return core::failedPrecondition("the learned field rotates the initial field; the "
+                                    "observation has none");
+  }
+  return applyOffset(*obs.initial_field, *delta);
+}
+
+core::OrField applyOffset(const core::OrField& initial, const std::vector<float>& delta) {
+  core::OrField out(initial.geometry());
+  const Eigen::Vector2f* in = initial.vectors().data();
+  Eigen::Vector2f* o = out.vectors().data();
+  for (std::size_t k = 0; k < delta.size() && k < out.vectors().size(); ++k) {
+    const float theta = std::atan2(in[k].y(), in[k].x()) + static_cast<float>(M_PI) * delta[k];
+    o[k] = Eigen::Vector2f(std::cos(theta), std::sin(theta));
+  }
+  return out;
+}
+
+double wrappedL1Loss(const std::vector<float>& delta, const std::vector<float>& target,
+                     const std::vector<float>& mask) {
+  const long n = static_cast<long>(delta.size());
+  if (target.size() != delta.size() || mask.size() != delta.size() || n == 0) return 0.0;
+  auto t = [n](const std::vector<float>& v) {
+    return torch::from_blob(const_cast<float*>(v.data()), {n}, torch::kFloat32);
+  };
+  return net::wrappedL1(t(delta), t(target), t(mask)).item<double>();
+}
+
+}  // namespace orfield::learn
