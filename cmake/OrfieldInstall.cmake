@@ -5,6 +5,12 @@ include(CMakePackageConfigHelpers)
 install(TARGETS orfield_framework EXPORT orfieldTargets
         LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin
         INCLUDES DESTINATION include)
+# The learned field's library (the `deep` plugin and `orfield train` load it) and the shipped
+# model beside it (orfield/learn/shipped_model.hpp).
+install(TARGETS orfield_learn EXPORT orfieldTargets
+        LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin)
+install(DIRECTORY models/ DESTINATION share/orfield/models FILES_MATCHING PATTERN "*.pt"
+        PATTERN "*.json")
 install(DIRECTORY framework/include/orfield DESTINATION include)
 install(FILES "${PROJECT_BINARY_DIR}/generated/include/orfield/version.hpp"
         DESTINATION include/orfield)

@@ -7,13 +7,13 @@
 # defined as the plugin's output directory (and ORFIELD_SHARED_DATA_DIR), the plugin folder's
 # parent on the include path (shared test support), built after the plugin and the NEEDS ones.
 function(orfield_add_plugin_test type source)
-  cmake_parse_arguments(ARG "" "DIR_MACRO" "NEEDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DIR_MACRO" "NEEDS;LINK" ${ARGN})
   if(NOT TARGET GTest::gtest_main)
     return()
   endif()
   get_filename_component(_name "${source}" NAME_WE)
   add_executable(${_name} "${source}")
-  target_link_libraries(${_name} PRIVATE orfield::framework GTest::gtest_main)
+  target_link_libraries(${_name} PRIVATE orfield::framework GTest::gtest_main ${ARG_LINK})
   target_include_directories(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
   target_compile_definitions(${_name} PRIVATE
     ${ARG_DIR_MACRO}="$<TARGET_FILE_DIR:orfield_plugin_${type}>"

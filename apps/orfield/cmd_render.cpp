@@ -28,7 +28,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
   render->add_option("--frame", opt->frame, "Frame index")->capture_default_str();
   render->add_option("--config", opt->config,
                      "YAML with `observation:` and `fields:` (default: geometric free space and "
-                     "the classic sources Ne, IOr, Di, Di_full, Gr, Gr_full, FS_IOr)");
+                     "the classic sources Ne, IOr, Di, Di_full, Gr, Gr_full, FS_IOr and the learned DOr, "
+                     "FS_DOr with the shipped model)");
   render->add_option("--out", opt->out, "Output folder")->capture_default_str();
   render->footer(
       "Examples:\n"
@@ -56,7 +57,7 @@ void setup(CLI::App& app, GlobalOptions& options) {
       throw Exit{1};
     }
     auto fields =
-        observe::createFieldSet(root["fields"] ? root["fields"] : observe::classicFieldsYaml(),
+        observe::createFieldSet(root["fields"] ? root["fields"] : observe::defaultFieldsYaml(),
                                 *host, opt->config.empty() ? "(defaults)" : opt->config);
     if (!fields) {
       std::cerr << fields.status().message() << "\n";

@@ -20,6 +20,7 @@ fields:
   Di:  {plugin: dijkstra, observation: partial}
   Gr:  {plugin: gradient, observation: partial}
   FS-IOr: {plugin: masked, source: IOr}   # IOr with length 0 outside the observed free space
+  DOr: {plugin: deep}                     # the learned field, shipped model (no training here)
 planners:
   RRT: {plugin: field_rrt_star, profile: authors_code}   # the authors' step and neighbour radius
   Bez: {plugin: field_bezier}
@@ -36,3 +37,5 @@ ablation:
   - [IOr, Bez]
   - [Gr, Bez]
   - [IOr, Smooth]
+  - [DOr, RRT]
+  - [DOr, Bez]

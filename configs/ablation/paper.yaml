@@ -1,11 +1,11 @@
-# The paper's ablation table (Table "ablations": Mo., Di., Di.', Gr., Gr.', Ne., IOr. with
-# Field-RRT*; FS-DOr., DOr. and DOr. with Field-Bezier once the DeepOrField plugins exist) on a
-# simulated sequence: the suburban town, 400 frames, with a full observation (3 scans before and
+# The paper's ablation table (Table "ablations": Mo., Di., Di.', Gr., Gr.', Ne., IOr., FS-DOr. and
+# DOr. with Field-RRT*, DOr. with Field-Bezier; IOr. with Field-Bezier beside it) on a simulated
+# sequence never trained on: the suburban town, 400 frames, with a full observation (3 scans before and
 # after each frame, every 5th route pose) for the oracle fields Di.' and Gr.'.
 # `orfield ablate configs/ablation/paper.yaml` (about 5 min on 2 cores, most of it simulating the
 # full-observation scans, which every frame needs even when --frames skips it).
 name: paper
-description: The paper's ablation columns that exist so far, on a simulated suburban sequence.
+description: The paper's ablation columns, on a simulated suburban sequence (no training town).
 seed: 11
 driver:
   plugin: sim
@@ -29,6 +29,8 @@ fields:
   Gr.':  {plugin: gradient, observation: full}
   Ne:    {plugin: nearest}
   IOr:   {plugin: initial}
+  DOr:   {plugin: deep}                  # the shipped model (models/deeporfield.pt)
+  FS-DOr: {plugin: masked, source: DOr}  # DOr. with length 0 outside the observed free space
 planners:
   Mo:  {plugin: rrt_star}
   RRT: {plugin: field_rrt_star, profile: authors_code}
@@ -41,4 +43,7 @@ ablation:
   - [Gr.', RRT]
   - [Ne, RRT]
   - [IOr, RRT]
+  - [FS-DOr, RRT]
+  - [DOr, RRT]
   - [IOr, Bez]
+  - [DOr, Bez]

@@ -17,6 +17,14 @@ class FieldSourceConformance : public ::testing::TestWithParam<std::string> {
   }
 };
 
+// Sources with a `model` parameter (learned fields) are bound to their model's grid.
+bool isModelBound(const std::string& type) {
+  const plugin::PluginInfo& i = info(type);
+  if (!i.schema) return false;
+  return std::any_of(i.schema->params.begin(), i.schema->params.end(),
+                     [](const config::ParamSpec& p) { return p.name == "model"; });
+}
+
 core::Observation withFullObservation(core::Observation obs) {
   obs.full_free_space = obs.free_space;
   return obs;
@@ -64,6 +72,12 @@ TEST_P(FieldSourceConformance, FollowsTheObservationGeometry) {
   obs.distance_map = core::Grid<float>(obs.geometry, 1.f);
   core::OrField field;
   const core::Status st = source->compute(obs, &field);
+  if (isModelBound(GetParam()) && !st.isOk()) {
+    // A learned source runs on its model's grid only: the refusal names both grids.
+    EXPECT_NE(st.message().find("120 x 90"), std::string::npos) << st.message();
+    EXPECT_NE(st.message().find("400 x 400"), std::string::npos) << st.message();
+    return;
+  }
   ASSERT_TRUE(st.isOk()) << st.toString();
   EXPECT_EQ(field.geometry(), obs.geometry);
   EXPECT_TRUE(field.validate().isOk());

@@ -11,7 +11,8 @@ add_library(orfield_learn SHARED
   sample_stream.cpp
   train_config.cpp
   trainer.cpp
-  loss_curve.cpp)
+  loss_curve.cpp
+  shipped_model.cpp)
 add_library(orfield::learn ALIAS orfield_learn)
 set_target_properties(orfield_learn PROPERTIES
   OUTPUT_NAME orfield_learn
@@ -25,3 +26,12 @@ target_link_libraries(orfield_learn
           opencv_imgcodecs Threads::Threads)
 target_include_directories(orfield_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 orfield_set_warnings(orfield_learn)
+target_compile_definitions(orfield_learn PRIVATE BOOST_DLL_USE_STD_FS)
+
+# The shipped model beside the build tree's lib/ as in an install (shipped_model.hpp).
+file(GLOB _orfield_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.pt"
+     "${PROJECT_SOURCE_DIR}/models/*.json")
+foreach(_model IN LISTS _orfield_models)
+  get_filename_component(_name "${_model}" NAME)
+  configure_file("${_model}" "${PROJECT_BINARY_DIR}/share/orfield/models/${_name}" COPYONLY)
+endforeach()

@@ -1,6 +1,7 @@
 #include "orfield/learn/field_model.hpp"
 
 #include <cmath>
+#include <map>
 #include <mutex>
 
 #include "salsanext.hpp"
@@ -30,7 +31,20 @@ core::Expected<FieldModel> FieldModel::load(const std::filesystem::path& weights
   impl->card = *card;
   try {
     impl->net = net::OrFieldNet(card->network);
+    // LibTorch's load replaces each tensor whatever its shape: compare with the card's network.
+    std::map<std::string, std::vector<long>> expected;
+    for (const auto& p : impl->net->named_parameters()) {
+      expected[p.key()] = p.value().sizes().vec();
+    }
     torch::load(impl->net, weights.string());
+    for (const auto& p : impl->net->named_parameters()) {
+      if (p.value().sizes().vec() != expected[p.key()]) {
+        return core::parseError("model weights " + weights.string() + " do not fit the card's " +
+                                "network (" + card->network.architecture + ", base " +
+                                std::to_string(card->network.base_channels) + "): parameter " +
+                                p.key() + " has another shape");
+      }
+    }
   } catch (const std::exception& e) {
     std::string what = e.what();
     if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
@@ -130,6 +144,33 @@ core::OrField applyOffset(const core::OrField& initial, const std::vector<float>
     o[k] = Eigen::Vector2f(std::cos(theta), std::sin(theta));
   }
   return out;
+}
+
+core::Status writeUntrainedModel(const NetworkSpec& spec, const core::GridGeometry& geometry,
+                                 const std::filesystem::path& weights, std::uint64_t seed) {
+  ORFIELD_RETURN_IF_ERROR(spec.validate());
+  ModelCard card;
+  card.network = spec;
+  card.rows = geometry.rows;
+  card.cols = geometry.cols;
+  card.resolution_m = geometry.resolution_m;
+  card.parameters = parameterCount(spec);
+  card.training.command = "writeUntrainedModel (not trained)";
+  try {
+    torch::manual_seed(seed);
+    net::OrFieldNet model(spec);
+    torch::save(model, weights.string());
+  } catch (const std::exception& e) {
+    return core::ioError("cannot write " + weights.string() + ": " + e.what());
+  }
+  return card.write(ModelCard::cardPathFor(weights));
+}
+
+long parameterCount(const NetworkSpec& spec) {
+  net::OrFieldNet model(spec);
+  long n = 0;
+  for (const auto& p : model->parameters()) n += p.numel();
+  return n;
 }
 
 double wrappedL1Loss(const std::vector<float>& delta, const std::vector<float>& target,

@@ -414,6 +414,29 @@ core::Expected<TrainSummary> train(const TrainConfig& c, const std::filesystem::
   return run.finish(command_line, *finished);
 }
 
+std::vector<double> overfit(const NetworkSpec& spec,
+                            const std::vector<observe::SampleTensors>& samples, int steps,
+                            double lr, std::uint64_t seed) {
+  torch::manual_seed(seed);
+  net::OrFieldNet model(spec);
+  TrainConfig c;
+  c.lr = lr;
+  c.head_lr = lr;
+  auto opt = makeOptimiser(model, c);
+  const Batch b = toBatch(samples, spec);
+  std::vector<double> losses;
+  model->train();
+  for (int i = 0; i < steps; ++i) {
+    opt->zero_grad();
+    const torch::Tensor loss = net::wrappedL1(model->forward(b.input), b.target, b.mask);
+    losses.push_back(loss.item<double>());
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(model->parameters(), c.grad_clip);
+    opt->step();
+  }
+  return losses;
+}
+
 double measureTrainingThroughput(const NetworkSpec& spec, int rows, int cols, int batch_size,
                                  int steps, int threads) {
   torch::set_num_threads(threads);

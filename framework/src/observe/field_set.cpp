@@ -7,7 +7,7 @@
 
 namespace orfield::observe {
 
-YAML::Node classicFieldsYaml() {
+YAML::Node defaultFieldsYaml() {
   return YAML::Load(
       "Ne: {plugin: nearest}\n"
       "IOr: {plugin: initial}\n"
@@ -15,7 +15,9 @@ YAML::Node classicFieldsYaml() {
       "Di_full: {plugin: dijkstra, observation: full}\n"
       "Gr: {plugin: gradient}\n"
       "Gr_full: {plugin: gradient, observation: full}\n"
-      "FS_IOr: {plugin: masked, source: IOr}\n");
+      "FS_IOr: {plugin: masked, source: IOr}\n"
+      "DOr: {plugin: deep}\n"
+      "FS_DOr: {plugin: masked, source: DOr}\n");
 }
 
 core::Expected<FieldSet> createFieldSet(const YAML::Node& fields, plugin::PluginHost& host,

@@ -44,6 +44,16 @@ class ORFIELD_API FieldModel {
   std::unique_ptr<Impl> impl_;
 };
 
+// Writes an untrained network (weights from `seed`) and its card for `geometry`: for tests and
+// for checking a deployment before a model is trained.
+ORFIELD_API core::Status writeUntrainedModel(const NetworkSpec& spec,
+                                             const core::GridGeometry& geometry,
+                                             const std::filesystem::path& weights,
+                                             std::uint64_t seed);
+
+// Trainable parameters of the network a spec describes.
+ORFIELD_API long parameterCount(const NetworkSpec& spec);
+
 // The field for an offset: angle(initial) + pi * delta per cell, unit vectors.
 ORFIELD_API core::OrField applyOffset(const core::OrField& initial,
                                       const std::vector<float>& delta);

@@ -34,7 +34,8 @@ struct ORFIELD_API ModelCard {
   int rows = 400, cols = 400;
   double resolution_m = 0.16;
   std::string normalisation =
-      "none: BEV channels in [0, 1], initial field unit (x, y body frame), distance in [0, 1]";
+      "none: BEV channels in [0, 1], initial field unit (x, y body frame), distance map "
+      "1 - d / (half grid side) clipped to [0, 1]";
   std::string output = "angle offset delta in half-turns, field angle = initial angle + pi delta";
   TrainingRecord training;
   std::string framework_version;

@@ -73,6 +73,12 @@ ORFIELD_API core::Expected<TrainSummary> train(const TrainConfig& config,
                                                const std::function<void(const TrainProgress&)>& progress,
                                                const std::atomic<bool>* stop = nullptr);
 
+// The training step of train() repeated `steps` times on fixed samples (the same batch every
+// step): the loss before each step. For tests and for checking that a network can fit at all.
+ORFIELD_API std::vector<double> overfit(const NetworkSpec& spec,
+                                        const std::vector<observe::SampleTensors>& samples,
+                                        int steps, double lr, std::uint64_t seed);
+
 // Iterations per second of the optimiser alone on random tensors shaped like a batch (for the
 // benchmarks): returns samples per second.
 ORFIELD_API double measureTrainingThroughput(const NetworkSpec& spec, int rows, int cols,

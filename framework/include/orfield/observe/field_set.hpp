@@ -25,7 +25,8 @@ ORFIELD_API core::Expected<FieldSet> createFieldSet(const YAML::Node& fields,
                                                     plugin::PluginHost& host,
                                                     const std::string& file);
 
-// The classic sources with their paper names: Ne, IOr, Di, Di_full, Gr, Gr_full, FS_IOr.
-ORFIELD_API YAML::Node classicFieldsYaml();
+// The default field set of `orfield render`, with the paper names: the classic sources Ne, IOr,
+// Di, Di_full, Gr, Gr_full, FS_IOr and the learned DOr, FS_DOr (the shipped model).
+ORFIELD_API YAML::Node defaultFieldsYaml();
 
 }  // namespace orfield::observe

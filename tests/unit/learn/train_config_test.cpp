@@ -1,0 +1,148 @@
+// TrainConfig and the training run: the shipped configs load, never train on a town an ablation
+// config evaluates on, bad files are named errors, and a stopped run resumes without losing or
+// repeating an iteration.
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <set>
+
+#include "learn_test_support.hpp"
+#include "orfield/learn/trainer.hpp"
+
+namespace orfield::learn {
+namespace {
+
+const std::filesystem::path kSource = ORFIELD_SOURCE_DIR;
+
+std::vector<std::filesystem::path> filesIn(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path());
+  }
+  return out;
+}
+
+// "<sim config stem>_s<seed>" of every sim-driven ablation config (the driver's seed, else the
+// sim config's).
+std::set<std::string> evaluatedTowns() {
+  std::set<std::string> towns;
+  for (const auto& f : filesIn(kSource / "configs/ablation")) {
+    const YAML::Node root = YAML::LoadFile(f.string());
+    const YAML::Node d = root["driver"];
+    if (!d || d["plugin"].as<std::string>() != "sim") continue;
+    const std::filesystem::path sim = f.parent_path() / d["config"].as<std::string>();
+    long long seed = d["seed"] ? d["seed"].as<long long>() : -1;
+    if (seed < 0) seed = YAML::LoadFile(sim.string())["seed"].as<long long>();
+    towns.insert(sim.stem().string() + "_s" + std::to_string(seed));
+  }
+  return towns;
+}
+
+TEST(TrainConfig, ShippedConfigsLoad) {
+  const auto files = filesIn(kSource / "configs/train");
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files) {
+    auto c = TrainConfig::fromFile(f);
+    EXPECT_TRUE(c) << f << ": " << c.status().toString();
+  }
+}
+
+TEST(TrainConfig, NoTrainingOrValidationTownIsAnAblationTown) {
+  const std::set<std::string> evaluated = evaluatedTowns();
+  ASSERT_FALSE(evaluated.empty());
+  for (const auto& f : filesIn(kSource / "configs/train")) {
+    auto c = TrainConfig::fromFile(f);
+    ASSERT_TRUE(c) << c.status().toString();
+    std::vector<TownSpec> towns = c->data.towns;
+    towns.push_back(c->validation);
+    for (const TownSpec& t : towns) {
+      const std::string town = t.config.stem().string() + "_s" + std::to_string(t.seed);
+      EXPECT_EQ(evaluated.count(town), 0u) << f << " trains on " << town
+                                           << ", which an ablation config evaluates on";
+    }
+  }
+}
+
+class TrainConfigFile : public ::testing::Test {
+ protected:
+  std::filesystem::path write(const std::string& text) {
+    const auto p = dir_.path / "train.yaml";
+    std::ofstream(p) << text;
+    return p;
+  }
+  std::string town() const {
+    return "{config: " + (kSource / "configs/sim/european.yaml").string() + ", seed: 901}";
+  }
+  test::TempDir dir_{"orfield_train_config"};
+};
+
+TEST_F(TrainConfigFile, UnknownKeyIsNamedWithTheFile) {
+  auto c = TrainConfig::fromFile(write("data: {towns: [" + town() + "], validation: " + town() +
+                                       "}\noptimiser: {iteratons: 5}\n"));
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.status().message().find("optimiser.iteratons"), std::string::npos);
+  EXPECT_NE(c.status().message().find("train.yaml"), std::string::npos);
+}
+
+TEST_F(TrainConfigFile, ValidationTownMustNotBeATrainingTown) {
+  auto c = TrainConfig::fromFile(
+      write("data: {towns: [" + town() + "], validation: " + town() + "}\n"));
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.status().message().find("also a training town"), std::string::npos);
+}
+
+TEST_F(TrainConfigFile, MissingSimConfigIsNamed) {
+  auto c = TrainConfig::fromFile(write("data: {towns: [{config: nowhere.yaml}], validation: " +
+                                       town() + "}\n"));
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.status().message().find("nowhere.yaml"), std::string::npos);
+}
+
+TEST_F(TrainConfigFile, AbsurdValuesAreRefused) {
+  const std::string data = "data: {towns: [" + town() + "], validation: {config: " +
+                           (kSource / "configs/sim/suburban.yaml").string() + ", seed: 902}}\n";
+  for (const std::string bad : {"optimiser: {lr: -1}", "optimiser: {batch_size: 0}",
+                                "run: {threads: 0}", "network: {downsample: 7}"}) {
+    auto c = TrainConfig::fromFile(write(data + bad + "\n"));
+    EXPECT_FALSE(c) << bad;
+  }
+}
+
+// A short real run on two 12-frame towns: stop after the first checkpoint, resume, finish.
+TEST_F(TrainConfigFile, StoppedRunResumesWithoutLosingOrRepeatingIterations) {
+  const std::string sim = (kSource / "configs/sim/european.yaml").string();
+  auto c = TrainConfig::fromFile(write(
+      "name: tiny\nnetwork: {base_channels: 4, downsample: 8, depth: 1, context_blocks: 1}\n"
+      "data: {towns: [{config: " + sim + ", seed: 903, frames: 12}], validation: {config: " +
+      sim + ", seed: 904, frames: 12}, validation_samples: 2, pool_frames: 2, full_scans: 2}\n"
+      "optimiser: {iterations: 6, batch_size: 2}\n"
+      "run: {log_every: 1, validate_every: 3, checkpoint_every: 3}\n"));
+  ASSERT_TRUE(c) << c.status().toString();
+  const auto out = dir_.path / "run";
+  std::atomic<bool> stop{false};
+  auto first = train(*c, out, false, "test", [&](const TrainProgress& p) {
+    if (p.iteration >= 3) stop = true;
+  }, &stop);
+  ASSERT_TRUE(first) << first.status().toString();
+  EXPECT_FALSE(first->finished);
+  EXPECT_EQ(first->iteration, 3);
+  EXPECT_FALSE(train(*c, out, false, "test", {}, nullptr)) << "a second fresh run must refuse";
+  auto second = train(*c, out, true, "test", {}, nullptr);
+  ASSERT_TRUE(second) << second.status().toString();
+  EXPECT_TRUE(second->finished);
+  EXPECT_EQ(second->card.training.iterations, 6);
+  EXPECT_EQ(second->card.training.samples, 12);
+  std::ifstream log(out / "train.jsonl");
+  std::vector<long> its;
+  for (std::string line; std::getline(log, line);) {
+    its.push_back(YAML::Load(line)["iteration"].as<long>());
+  }
+  EXPECT_EQ(its, (std::vector<long>{1, 2, 3, 4, 5, 6}));
+  EXPECT_TRUE(std::filesystem::exists(out / "model.pt"));
+  EXPECT_TRUE(std::filesystem::exists(out / "model.json"));
+  EXPECT_TRUE(std::filesystem::exists(out / "loss.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "config.yaml"));
+}
+
+}  // namespace
+}  // namespace orfield::learn
