@@ -71,6 +71,16 @@ void setPolyLr(torch::optim::AdamW& opt, const TrainConfig& c, long it) {
   static_cast<torch::optim::AdamWOptions&>(groups[1].options()).lr(c.head_lr * f);
 }
 
+// The same loss for delta = 0, i.e. of the initial field itself: what the network must beat.
+double identityLoss(const std::vector<Batch>& batches) {
+  double err = 0.0, cells = 0.0;
+  for (const Batch& b : batches) {
+    err += (net::wrapHalfTurns(-b.target).abs() * b.mask).sum().item<double>();
+    cells += b.mask.sum().item<double>();
+  }
+  return cells > 0 ? err / cells : 0.0;
+}
+
 // Mean wrapped L1 over every masked cell of the validation set, evaluation mode.
 double validationLoss(net::OrFieldNet& model, const std::vector<Batch>& batches) {
   torch::NoGradGuard no_grad;
@@ -247,6 +257,9 @@ class Run {
     auto val = SampleStream::fixedSet(c_.data, *val_seqs, c_.validation_samples, c_.validation_seed);
     if (!val) return val.status().withContext("validation town " + c_.validation.name());
     validation_ = toBatches(*val, c_.network, c_.batch_size);
+    identity_val_ = identityLoss(validation_);
+    say("validation set: " + std::to_string(val->size()) + " samples; loss of the initial field "
+        "itself (delta = 0): " + std::to_string(identity_val_));
     SampleStreamParams p = c_.data;
     p.seed = c_.seed * 7919u + static_cast<std::uint64_t>(it_);  // a fresh stream on resume
     auto stream = SampleStream::start(p, *train_seqs);
@@ -287,6 +300,7 @@ class Run {
     t.samples = samples_;
     t.final_train_loss = last_loss_;
     t.final_val_loss = last_val_ >= 0 ? last_val_ : validationLoss(model_, validation_);
+    t.identity_val_loss = identity_val_;
     t.wall_s = wall();
     t.samples_per_s = t.wall_s > 0 ? static_cast<double>(samples_) / t.wall_s : 0.0;
     t.command = command_line;
@@ -389,6 +403,7 @@ class Run {
   std::vector<Batch> validation_;
   std::vector<nlohmann::json> log_;
   long it_ = 0, samples_ = 0;
+  double identity_val_ = 0.0;
   double wall_before_ = 0.0, window_loss_ = 0.0, wait_s_ = 0.0, last_loss_ = 0.0, last_val_ = -1;
   int window_steps_ = 0;
   Clock::time_point window_start_ = Clock::now(), run_start_ = Clock::now();

@@ -13,7 +13,7 @@ using orfield::core::Status;
 
 struct Params {
   std::string model;
-  int threads = 2;
+  int threads = 1;
   std::string strength = "unit";
   int uniform_filter_size = 15;
 

@@ -6,10 +6,10 @@ parameters:
     description: Weights file (.pt) with its card (.json) beside it; relative to the experiment's folder. Empty = the shipped model (share/orfield/models/deeporfield.pt of the build or install tree).
   threads:
     type: int
-    default: 2
+    default: 1
     min: 1
     max: 64
-    description: LibTorch threads for inference.
+    description: LibTorch threads for inference. 1 is the fastest for the shipped model on the 2-core development machine (deep_field_bench, 9.8 ms vs 24.6 ms with 2 threads).
   strength:
     type: string
     default: unit
