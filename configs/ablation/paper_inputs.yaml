@@ -1,5 +1,5 @@
 # The paper's input ablation (Table "ablations2": Full, -Distance, -Init, each with Field-RRT*
-# and Field-Bezier) on the paper.yaml sequence. The three models (models/ablation/) were trained
+# and Field-Bezier, ids Full, NoDistance, NoInit) on the paper.yaml sequence. The three models (models/ablation/) were trained
 # with the same budget by configs/train/inputs_{full,no_distance,no_initial}.yaml; the shipped
 # DOr. of paper.yaml had a longer one. `orfield ablate configs/ablation/paper_inputs.yaml`
 name: paper_inputs
@@ -20,15 +20,15 @@ evaluation:
   viz_max_frames: 4
 fields:
   Full:      {plugin: deep, model: ../../models/ablation/inputs_full.pt}
-  -Distance: {plugin: deep, model: ../../models/ablation/inputs_no_distance.pt}
-  -Init:     {plugin: deep, model: ../../models/ablation/inputs_no_initial.pt}
+  NoDistance: {plugin: deep, model: ../../models/ablation/inputs_no_distance.pt}
+  NoInit:     {plugin: deep, model: ../../models/ablation/inputs_no_initial.pt}
 planners:
   RRT: {plugin: field_rrt_star, profile: authors_code}
   Bez: {plugin: field_bezier}
 ablation:
   - [Full, RRT]
-  - [-Distance, RRT]
-  - [-Init, RRT]
+  - [NoDistance, RRT]
+  - [NoInit, RRT]
   - [Full, Bez]
-  - [-Distance, Bez]
-  - [-Init, Bez]
+  - [NoDistance, Bez]
+  - [NoInit, Bez]

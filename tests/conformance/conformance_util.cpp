@@ -65,21 +65,27 @@ bool hasRequiredParams(const std::string& type) {
                      [](const config::ParamSpec& p) { return p.required; });
 }
 
+// A straight road |y| < 3.5 m as a scan shows it: ground returns on the road and the sidewalks,
+// building facades at 6-7 m, nothing behind them; the route along x and its distance map.
 core::Observation straightRoadObservation() {
   core::Observation obs;
   obs.geometry = core::GridGeometry::centred(0.16, 400, 400);
   obs.bev = core::Grid<std::array<float, 3>>(obs.geometry, {0.f, 0.f, 0.f});
+  obs.distance_map = core::Grid<float>(obs.geometry, 0.f);
   core::Grid<std::uint8_t> free(obs.geometry, 0);
   for (int r = 0; r < obs.geometry.rows; ++r) {
     for (int c = 0; c < obs.geometry.cols; ++c) {
-      if (std::abs(obs.geometry.centreOf({r, c}).y()) < 3.5) free.at(r, c) = 1;
+      const double y = std::abs(obs.geometry.centreOf({r, c}).y());
+      if (y < 3.5) free.at(r, c) = 1;
+      if (y < 6.0) obs.bev.at(r, c) = {0.25f, 0.42f, 0.5f};       // ground
+      else if (y < 7.0) obs.bev.at(r, c) = {0.2f, 1.0f, 0.9f};    // facade
+      obs.distance_map->at(r, c) = static_cast<float>(std::max(0.0, 1.0 - y / 32.0));
     }
   }
   obs.free_space = std::move(free);
   for (double x = -20.0; x <= 30.0; x += 0.5) obs.route_window.points.emplace_back(x, 0.0);
   obs.curve = obs.route_window;
   obs.initial_field = core::OrField::uniform(obs.geometry, {1.f, 0.f});
-  obs.distance_map = core::Grid<float>(obs.geometry, 0.f);
   return obs;
 }
 

@@ -64,12 +64,12 @@ case "$case_name" in
       [ -s "$tmp/run/$f" ] || fail "missing $f in the run folder"
     done
     expect "$(head -1 "$tmp/run/results.csv")" "sequence,frame,field,planner,category,status,ade_10m"
-    [ "$(wc -l < "$tmp/run/results.csv")" -eq 31 ] || fail "expected 30 rows (3 frames x 10 pairs)"
+    [ "$(wc -l < "$tmp/run/results.csv")" -eq 37 ] || fail "expected 36 rows (3 frames x 12 pairs)"
     expect "$(cat "$tmp/run/summary.md")" "| sequence | Mo | Di/RRT |"
     # Again with the same --out: everything is resumed, nothing duplicated.
     out=$("$cli" ablate configs/ablation/demo.yaml --frames 0:30:10 --out "$tmp/run" --no-progress \
           --log-level warn) || fail "resume exited $?"
-    expect "$out" "frames evaluated: 0 (resumed: 3), rows: 30"
+    expect "$out" "frames evaluated: 0 (resumed: 3), rows: 36"
     ;;
   ablate_bad_input)
     printf 'driver: {plugin: sim, frames: 2}\nfields:\n  Ne: {plugin: nearest}\nplanners:\n  Bez: {plugin: field_bezier}\nablation: [[Nee, Bez]]\n' > "$tmp/bad.yaml"

@@ -22,11 +22,10 @@ set_target_properties(orfield_learn PROPERTIES
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(orfield_learn
   PUBLIC orfield::framework
-  PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+  PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json opencv_core opencv_imgproc
           opencv_imgcodecs Threads::Threads)
 target_include_directories(orfield_learn SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 orfield_set_warnings(orfield_learn)
-target_compile_definitions(orfield_learn PRIVATE BOOST_DLL_USE_STD_FS)
 
 # The shipped model beside the build tree's lib/ as in an install (shipped_model.hpp).
 file(GLOB _orfield_models CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.pt"

@@ -1,11 +1,19 @@
 #include "orfield/learn/shipped_model.hpp"
 
-#include <boost/dll/runtime_symbol_info.hpp>
+#include <dlfcn.h>
 
 namespace orfield::learn {
 
+namespace {
+void anchor() {}  // an address inside liborfield_learn.so itself (hidden, never interposed)
+}  // namespace
+
 std::filesystem::path shippedModelDir() {
-  const std::filesystem::path lib = boost::dll::this_line_location().string();
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&anchor), &info) == 0 || info.dli_fname == nullptr) {
+    return std::filesystem::path("share") / "orfield" / "models";
+  }
+  const std::filesystem::path lib = std::filesystem::canonical(info.dli_fname);
   return lib.parent_path().parent_path() / "share" / "orfield" / "models";
 }
 
