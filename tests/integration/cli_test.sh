@@ -35,11 +35,12 @@ case "$case_name" in
     expect "$out" "malformed YAML"
     ;;
   shipped_configs)
+    # Experiment configs; configs/train/*.yaml are training configs (learn_test TrainConfig.ShippedConfigsLoad).
     n=0
     while IFS= read -r f; do
       "$cli" config validate "$f" || fail "$f does not validate"
       n=$((n + 1))
-    done < <(find configs -name '*.yaml' -not -path 'configs/sim/*' | sort)
+    done < <(find configs -name '*.yaml' -not -path 'configs/sim/*' -not -path 'configs/train/*' | sort)
     [ "$n" -gt 0 ] || fail "no configs found"
     ;;
   run)
