@@ -83,8 +83,12 @@ void deepInference(benchmark::State& state) {
     benchmark::DoNotOptimize(delta);
   }
 }
-BENCHMARK(deepInference)->Name("deep/inference/400x400/threads")->Arg(1)->Arg(2)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(deepInference)
+    ->Name("deep/inference/400x400/threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // A demo frame as `orfield ablate` runs it for the pair DOr./Bez: observation, deep field (with
 // the 15 x 15 filter), Field-Bezier.
@@ -111,7 +115,9 @@ void deepBezierFrame(benchmark::State& state) {
     benchmark::DoNotOptimize((*bez)->plan(request, &result));
   }
 }
-BENCHMARK(deepBezierFrame)->Name("deep/demo_frame/DOr_Bez")->Unit(benchmark::kMillisecond)
+BENCHMARK(deepBezierFrame)
+    ->Name("deep/demo_frame/DOr_Bez")
+    ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 void training(benchmark::State& state, orfield::learn::NetworkSpec spec, int batch) {
@@ -122,10 +128,14 @@ void training(benchmark::State& state, orfield::learn::NetworkSpec spec, int bat
   state.counters["samples_per_s"] = samples_per_s;
 }
 BENCHMARK_CAPTURE(training, lean, orfield::learn::NetworkSpec::lean(), 8)
-    ->Name("train/lean/batch8/threads:1")->Unit(benchmark::kMillisecond)->Iterations(3)
+    ->Name("train/lean/batch8/threads:1")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
     ->UseRealTime();
 BENCHMARK_CAPTURE(training, paper, orfield::learn::NetworkSpec::paper(), 2)
-    ->Name("train/paper/batch2/threads:1")->Unit(benchmark::kMillisecond)->Iterations(1)
+    ->Name("train/paper/batch2/threads:1")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
     ->UseRealTime();
 
 }  // namespace

@@ -26,10 +26,11 @@ void setup(CLI::App& app, GlobalOptions& options) {
   render->add_option("--sequence", opt->sequence, "KITTI-layout sequence folder (…/sequences/NN)")
       ->required();
   render->add_option("--frame", opt->frame, "Frame index")->capture_default_str();
-  render->add_option("--config", opt->config,
-                     "YAML with `observation:` and `fields:` (default: geometric free space and "
-                     "the classic sources Ne, IOr, Di, Di_full, Gr, Gr_full, FS_IOr and the learned DOr, "
-                     "FS_DOr with the shipped model)");
+  render->add_option(
+      "--config", opt->config,
+      "YAML with `observation:` and `fields:` (default: geometric free space and "
+      "the classic sources Ne, IOr, Di, Di_full, Gr, Gr_full, FS_IOr and the learned DOr, "
+      "FS_DOr with the shipped model)");
   render->add_option("--out", opt->out, "Output folder")->capture_default_str();
   render->footer(
       "Examples:\n"

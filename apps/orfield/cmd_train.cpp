@@ -40,8 +40,10 @@ void printProgress(const learn::TrainProgress& p, bool line_mode) {
                 p.iteration, p.iterations, p.loss,
                 p.val_loss >= 0 ? std::to_string(p.val_loss).substr(0, 6).c_str() : "-",
                 p.samples_per_s, 100.0 * p.data_wait_share, minutes(p.eta_s).c_str());
-  if (line_mode) std::cerr << buf << "\n";
-  else std::cerr << "\r" << buf << "   " << std::flush;
+  if (line_mode)
+    std::cerr << buf << "\n";
+  else
+    std::cerr << "\r" << buf << "   " << std::flush;
 }
 
 void setup(CLI::App& app, GlobalOptions& options) {

@@ -77,8 +77,10 @@ core::Observation straightRoadObservation() {
     for (int c = 0; c < obs.geometry.cols; ++c) {
       const double y = std::abs(obs.geometry.centreOf({r, c}).y());
       if (y < 3.5) free.at(r, c) = 1;
-      if (y < 6.0) obs.bev.at(r, c) = {0.25f, 0.42f, 0.5f};       // ground
-      else if (y < 7.0) obs.bev.at(r, c) = {0.2f, 1.0f, 0.9f};    // facade
+      if (y < 6.0)
+        obs.bev.at(r, c) = {0.25f, 0.42f, 0.5f};  // ground
+      else if (y < 7.0)
+        obs.bev.at(r, c) = {0.2f, 1.0f, 0.9f};  // facade
       obs.distance_map->at(r, c) = static_cast<float>(std::max(0.0, 1.0 - y / 32.0));
     }
   }

@@ -49,9 +49,8 @@ core::Expected<FieldModel> FieldModel::load(const std::filesystem::path& weights
     std::string what = e.what();
     if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
     return core::parseError("model weights " + weights.string() +
-                            " cannot be read as the card's network (" +
-                            card->network.architecture + ", base " +
-                            std::to_string(card->network.base_channels) + "): " + what);
+                            " cannot be read as the card's network (" + card->network.architecture +
+                            ", base " + std::to_string(card->network.base_channels) + "): " + what);
   }
   impl->net->eval();
   return FieldModel(std::move(impl));
@@ -79,7 +78,7 @@ core::Expected<std::vector<float>> FieldModel::inputOf(const core::Observation& 
                       : ch == 4 ? obs.initial_field->vectors().data()[k].y()
                                 : obs.distance_map->data()[k];
       if (!std::isfinite(v)) {
-        static const char* kNames[] = {"BEV intensity", "BEV height", "BEV density",
+        static const char* kNames[] = {"BEV intensity",   "BEV height",      "BEV density",
                                        "initial field x", "initial field y", "distance map"};
         return core::invalidArgument(std::string("non-finite ") + kNames[ch] + " at cell (" +
                                      std::to_string(k / obs.geometry.cols) + ", " +
@@ -97,9 +96,11 @@ core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<f
   const std::size_t n = static_cast<std::size_t>(c.rows) * c.cols;
   const std::size_t channels = static_cast<std::size_t>(c.network.inputChannels());
   if (input.size() != channels * n) {
-    return core::invalidArgument("input has " + std::to_string(input.size()) + " values, the model "
-                                 "expects " + std::to_string(channels) + " x " +
-                                 std::to_string(c.rows) + " x " + std::to_string(c.cols));
+    return core::invalidArgument("input has " + std::to_string(input.size()) +
+                                 " values, the model "
+                                 "expects " +
+                                 std::to_string(channels) + " x " + std::to_string(c.rows) + " x " +
+                                 std::to_string(c.cols));
   }
   if (threads < 1 || threads > 64)
     return core::invalidArgument("threads = " + std::to_string(threads) + " must be in [1, 64]");
@@ -114,7 +115,8 @@ core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<f
     const float* p = delta.data_ptr<float>();
     std::vector<float> out(p, p + n);
     for (std::size_t k = 0; k < n; ++k) {
-      if (!std::isfinite(out[k])) return core::internalError("the network gave a non-finite output");
+      if (!std::isfinite(out[k]))
+        return core::internalError("the network gave a non-finite output");
     }
     return out;
   } catch (const std::exception& e) {
@@ -129,8 +131,9 @@ core::Expected<core::OrField> FieldModel::predictField(const core::Observation& 
   auto delta = predictOffset(*input, threads);
   if (!delta) return delta.status();
   if (!obs.initial_field) {  // a -initial model still rotates the initial field
-    return core::failedPrecondition("the learned field rotates the initial field; the "
-                                    "observation has none");
+    return core::failedPrecondition(
+        "the learned field rotates the initial field; the "
+        "observation has none");
   }
   return applyOffset(*obs.initial_field, *delta);
 }

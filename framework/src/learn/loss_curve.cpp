@@ -63,8 +63,8 @@ core::Status writeLossCurve(const std::vector<nlohmann::json>& records,
   for (const auto& p : train) a.y_max = std::max(a.y_max, std::min(1.0, p.y));
   drawFrame(img, a, title);
   for (std::size_t i = 1; i < train.size(); ++i) {
-    cv::line(img, a.at(train[i - 1].x, train[i - 1].y), a.at(train[i].x, train[i].y),
-             {200, 80, 0}, 1, cv::LINE_AA);
+    cv::line(img, a.at(train[i - 1].x, train[i - 1].y), a.at(train[i].x, train[i].y), {200, 80, 0},
+             1, cv::LINE_AA);
   }
   for (std::size_t i = 0; i < val.size(); ++i) {
     cv::circle(img, a.at(val[i].x, val[i].y), 3, {0, 0, 220}, cv::FILLED, cv::LINE_AA);

@@ -14,9 +14,12 @@ namespace {
 nlohmann::json specJson(const NetworkSpec& s) {
   nlohmann::json inputs = nlohmann::json::array();
   for (InputGroup g : s.inputs) inputs.push_back(inputGroupName(g));
-  return {{"architecture", s.architecture}, {"base_channels", s.base_channels},
-          {"downsample", s.downsample},     {"depth", s.depth},
-          {"context_blocks", s.context_blocks}, {"dropout", s.dropout},
+  return {{"architecture", s.architecture},
+          {"base_channels", s.base_channels},
+          {"downsample", s.downsample},
+          {"depth", s.depth},
+          {"context_blocks", s.context_blocks},
+          {"dropout", s.dropout},
           {"inputs", inputs}};
 }
 
@@ -55,8 +58,8 @@ core::Expected<ModelCard> ModelCard::read(const std::filesystem::path& file) {
     const nlohmann::json j = nlohmann::json::parse(text.str());
     const std::string format = j.at("format").get<std::string>();
     if (format != kFormat) {
-      return core::parseError("model card " + file.string() + ": format '" + format +
-                              "' is not " + kFormat);
+      return core::parseError("model card " + file.string() + ": format '" + format + "' is not " +
+                              kFormat);
     }
     auto spec = specFromJson(j.at("network"));
     if (!spec) return spec.status().withContext("model card " + file.string());
@@ -124,11 +127,11 @@ core::Status ModelCard::checkGrid(const core::GridGeometry& g) const {
   if (g.rows == rows && g.cols == cols && std::abs(g.resolution_m - resolution_m) < 1e-9) {
     return core::Status::ok();
   }
-  return core::invalidArgument(
-      "the model was trained on a " + std::to_string(rows) + " x " + std::to_string(cols) +
-      " grid at " + std::to_string(resolution_m) + " m, the observation is " +
-      std::to_string(g.rows) + " x " + std::to_string(g.cols) + " at " +
-      std::to_string(g.resolution_m) + " m");
+  return core::invalidArgument("the model was trained on a " + std::to_string(rows) + " x " +
+                               std::to_string(cols) + " grid at " + std::to_string(resolution_m) +
+                               " m, the observation is " + std::to_string(g.rows) + " x " +
+                               std::to_string(g.cols) + " at " + std::to_string(g.resolution_m) +
+                               " m");
 }
 
 }  // namespace orfield::learn

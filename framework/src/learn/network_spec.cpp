@@ -26,9 +26,12 @@ core::Status readInputs(const YAML::Node& node, std::vector<InputGroup>* out) {
                                        InputGroup::kDistance};
   if (node.IsScalar()) {  // shorthands of the paper's input ablation
     const std::string s = node.as<std::string>();
-    if (s == "full") *out = all;
-    else if (s == "-distance") *out = {InputGroup::kBev, InputGroup::kInitial};
-    else if (s == "-initial") *out = {InputGroup::kBev, InputGroup::kDistance};
+    if (s == "full")
+      *out = all;
+    else if (s == "-distance")
+      *out = {InputGroup::kBev, InputGroup::kInitial};
+    else if (s == "-initial")
+      *out = {InputGroup::kBev, InputGroup::kDistance};
     else
       return core::invalidArgument("network.inputs = '" + s +
                                    "' must be a list of bev|initial|distance or one of full, "
@@ -49,9 +52,12 @@ core::Status readInputs(const YAML::Node& node, std::vector<InputGroup>* out) {
 
 std::string inputGroupName(InputGroup group) {
   switch (group) {
-    case InputGroup::kBev: return "bev";
-    case InputGroup::kInitial: return "initial";
-    case InputGroup::kDistance: return "distance";
+    case InputGroup::kBev:
+      return "bev";
+    case InputGroup::kInitial:
+      return "initial";
+    case InputGroup::kDistance:
+      return "distance";
   }
   return "?";
 }
@@ -129,20 +135,29 @@ core::Expected<NetworkSpec> NetworkSpec::fromYaml(const YAML::Node& node) {
   if (node["architecture"]) {
     std::string a;
     ORFIELD_RETURN_IF_ERROR(readValue(node["architecture"], "architecture", &a));
-    if (a == "salsanext") s = paper();
-    else if (a == "salsanext_lean") s = lean();
-    else s.architecture = a;  // validate() names it
+    if (a == "salsanext")
+      s = paper();
+    else if (a == "salsanext_lean")
+      s = lean();
+    else
+      s.architecture = a;  // validate() names it
   }
   for (const auto& kv : node) {
     const std::string k = kv.first.as<std::string>();
     const YAML::Node v = kv.second;
     if (k == "architecture") continue;
-    if (k == "base_channels") ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.base_channels));
-    else if (k == "downsample") ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.downsample));
-    else if (k == "depth") ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.depth));
-    else if (k == "context_blocks") ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.context_blocks));
-    else if (k == "dropout") ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.dropout));
-    else if (k == "inputs") ORFIELD_RETURN_IF_ERROR(readInputs(v, &s.inputs));
+    if (k == "base_channels")
+      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.base_channels));
+    else if (k == "downsample")
+      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.downsample));
+    else if (k == "depth")
+      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.depth));
+    else if (k == "context_blocks")
+      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.context_blocks));
+    else if (k == "dropout")
+      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.dropout));
+    else if (k == "inputs")
+      ORFIELD_RETURN_IF_ERROR(readInputs(v, &s.inputs));
     else
       return core::invalidArgument(
           "network." + k +

@@ -94,14 +94,13 @@ OrFieldNetImpl::OrFieldNetImpl(const NetworkSpec& spec) : spec_(spec) {
     encoder_.push_back(
         register_module("enc" + std::to_string(k), ResBlock(enc(k - 1), enc(k), p, true)));
   }
-  bottleneck_ = register_module(
-      "bottleneck", ResBlock(enc(spec.depth), enc(spec.depth), spec.dropout, false));
+  bottleneck_ = register_module("bottleneck",
+                                ResBlock(enc(spec.depth), enc(spec.depth), spec.dropout, false));
   int from = enc(spec.depth);
   for (int k = spec.depth; k >= 1; --k) {
     const int out = std::min(enc(k - 1), 4 * b);
     const double p = k >= 2 ? spec.dropout : 0.0;
-    decoder_.push_back(
-        register_module("dec" + std::to_string(k), UpBlock(from, enc(k), out, p)));
+    decoder_.push_back(register_module("dec" + std::to_string(k), UpBlock(from, enc(k), out, p)));
     from = out;
   }
   head_ = register_module("head", conv(b, 1, 1));

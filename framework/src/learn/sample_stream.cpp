@@ -57,8 +57,8 @@ core::Expected<std::vector<std::filesystem::path>> recordTowns(
     if (log) log("recording town " + t.name() + " (" + std::to_string(t.frames) + " frames)");
     auto summary = sim::recordSequence(*cfg, dir);
     if (!summary) return summary.status().withContext("town " + t.name());
-    ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(
-        dir / "recorded", std::to_string(summary->frames) + " frames\n"));
+    ORFIELD_RETURN_IF_ERROR(
+        io::writeFileAtomic(dir / "recorded", std::to_string(summary->frames) + " frames\n"));
   }
   return out;
 }
@@ -143,9 +143,8 @@ struct SampleStream::Impl {
     while (true) {
       {
         std::unique_lock lock(mutex);
-        space.wait(lock, [&] {
-          return stop || static_cast<int>(queue.size()) < params.queue_capacity;
-        });
+        space.wait(lock,
+                   [&] { return stop || static_cast<int>(queue.size()) < params.queue_capacity; });
         if (stop) return;
       }
       auto frame = drawFrame(&rng);
@@ -192,9 +191,8 @@ core::Expected<std::unique_ptr<SampleStream>> SampleStream::start(
   std::unique_ptr<SampleStream> stream(new SampleStream(std::move(impl)));
   Impl* raw = stream->impl_.get();
   for (int w = 0; w < params.workers; ++w) {
-    raw->workers.emplace_back([raw, seed = params.seed * 1000003u + static_cast<unsigned>(w)] {
-      raw->work(seed);
-    });
+    raw->workers.emplace_back(
+        [raw, seed = params.seed * 1000003u + static_cast<unsigned>(w)] { raw->work(seed); });
   }
   return stream;
 }

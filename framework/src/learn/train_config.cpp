@@ -11,8 +11,7 @@ using core::Status;
 
 // Reads node[key] into *out when present; a wrong type names section.key.
 template <class T>
-Status readKey(const YAML::Node& node, const std::string& section, const std::string& key,
-               T* out) {
+Status readKey(const YAML::Node& node, const std::string& section, const std::string& key, T* out) {
   if (!node[key]) return Status::ok();
   try {
     *out = node[key].as<T>();
@@ -44,8 +43,8 @@ core::Expected<TownSpec> readTown(const YAML::Node& node, const std::string& whe
   TownSpec t;
   std::string config;
   ORFIELD_RETURN_IF_ERROR(readKey(node, where, "config", &config));
-  t.config = std::filesystem::path(config).is_absolute() ? std::filesystem::path(config)
-                                                         : dir / config;
+  t.config =
+      std::filesystem::path(config).is_absolute() ? std::filesystem::path(config) : dir / config;
   ORFIELD_RETURN_IF_ERROR(readKey(node, where, "seed", &t.seed));
   ORFIELD_RETURN_IF_ERROR(readKey(node, where, "lidar", &t.lidar));
   ORFIELD_RETURN_IF_ERROR(readKey(node, where, "frames", &t.frames));
@@ -64,12 +63,13 @@ core::Expected<TownSpec> readTown(const YAML::Node& node, const std::string& whe
 }
 
 Status readData(const YAML::Node& d, const std::filesystem::path& dir, TrainConfig* c) {
-  ORFIELD_RETURN_IF_ERROR(onlyKeys(d, "data",
-                                   {"towns", "validation", "validation_samples", "validation_seed",
-                                    "pool_frames", "uses_per_frame", "workers", "full_scans",
-                                    "town_cache"}));
+  ORFIELD_RETURN_IF_ERROR(
+      onlyKeys(d, "data",
+               {"towns", "validation", "validation_samples", "validation_seed", "pool_frames",
+                "uses_per_frame", "workers", "full_scans", "town_cache"}));
   if (!d || !d["towns"] || !d["towns"].IsSequence())
-    return core::invalidArgument("data.towns (a list of {config, seed, lidar, frames}) is required");
+    return core::invalidArgument(
+        "data.towns (a list of {config, seed, lidar, frames}) is required");
   for (std::size_t i = 0; i < d["towns"].size(); ++i) {
     auto t = readTown(d["towns"][i], "data.towns[" + std::to_string(i) + "]", dir);
     if (!t) return t.status();
@@ -88,16 +88,16 @@ Status readData(const YAML::Node& d, const std::filesystem::path& dir, TrainConf
   std::string cache;
   ORFIELD_RETURN_IF_ERROR(readKey(d, "data", "town_cache", &cache));
   if (!cache.empty()) {
-    c->town_cache = std::filesystem::path(cache).is_absolute() ? std::filesystem::path(cache)
-                                                               : dir / cache;
+    c->town_cache =
+        std::filesystem::path(cache).is_absolute() ? std::filesystem::path(cache) : dir / cache;
   }
   return Status::ok();
 }
 
 Status readOptimiser(const YAML::Node& o, TrainConfig* c) {
-  ORFIELD_RETURN_IF_ERROR(onlyKeys(o, "optimiser",
-                                   {"iterations", "batch_size", "lr", "head_lr", "weight_decay",
-                                    "poly_power", "grad_clip"}));
+  ORFIELD_RETURN_IF_ERROR(onlyKeys(
+      o, "optimiser",
+      {"iterations", "batch_size", "lr", "head_lr", "weight_decay", "poly_power", "grad_clip"}));
   if (!o) return Status::ok();
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "iterations", &c->iterations));
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "batch_size", &c->batch_size));
@@ -162,8 +162,9 @@ core::Expected<TrainConfig> TrainConfig::fromFile(const std::filesystem::path& f
   if (!root) return root.status();
   const std::string origin = file.string();
   auto fail = [&](const Status& s) { return s.withContext(origin); };
-  if (Status s = onlyKeys(*root, "", {"name", "description", "seed", "network", "data",
-                                      "observation", "labels", "optimiser", "run"});
+  if (Status s = onlyKeys(*root, "",
+                          {"name", "description", "seed", "network", "data", "observation",
+                           "labels", "optimiser", "run"});
       !s) {
     return fail(s);
   }

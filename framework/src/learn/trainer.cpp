@@ -51,8 +51,7 @@ Batch toBatch(const std::vector<observe::SampleTensors>& samples, const NetworkS
 
 // The optimiser of §4.5: AdamW, backbone at lr, the head at head_lr, weight decay (the instance
 // norms have no parameters, so every parameter decays).
-std::unique_ptr<torch::optim::AdamW> makeOptimiser(net::OrFieldNet& model,
-                                                   const TrainConfig& c) {
+std::unique_ptr<torch::optim::AdamW> makeOptimiser(net::OrFieldNet& model, const TrainConfig& c) {
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(model->backboneParameters(),
                       std::make_unique<torch::optim::AdamWOptions>(
@@ -64,8 +63,8 @@ std::unique_ptr<torch::optim::AdamW> makeOptimiser(net::OrFieldNet& model,
 }
 
 void setPolyLr(torch::optim::AdamW& opt, const TrainConfig& c, long it) {
-  const double f = std::pow(1.0 - static_cast<double>(it) / static_cast<double>(c.iterations),
-                            c.poly_power);
+  const double f =
+      std::pow(1.0 - static_cast<double>(it) / static_cast<double>(c.iterations), c.poly_power);
   auto& groups = opt.param_groups();
   static_cast<torch::optim::AdamWOptions&>(groups[0].options()).lr(c.lr * f);
   static_cast<torch::optim::AdamWOptions&>(groups[1].options()).lr(c.head_lr * f);
@@ -87,8 +86,7 @@ double validationLoss(net::OrFieldNet& model, const std::vector<Batch>& batches)
   model->eval();
   double err = 0.0, cells = 0.0;
   for (const Batch& b : batches) {
-    const torch::Tensor e =
-        net::wrapHalfTurns(model->forward(b.input) - b.target).abs() * b.mask;
+    const torch::Tensor e = net::wrapHalfTurns(model->forward(b.input) - b.target).abs() * b.mask;
     err += e.sum().item<double>();
     cells += b.mask.sum().item<double>();
   }
@@ -105,9 +103,9 @@ Status saveCheckpoint(const std::filesystem::path& file, net::OrFieldNet& model,
     model->save(archive);
     opt.save(optim);
     archive.write("optimizer", optim);
-    archive.write("counters", torch::tensor({static_cast<double>(it),
-                                             static_cast<double>(samples), wall_s},
-                                            torch::kFloat64));
+    archive.write("counters",
+                  torch::tensor({static_cast<double>(it), static_cast<double>(samples), wall_s},
+                                torch::kFloat64));
     const std::filesystem::path tmp = file.string() + ".tmp";
     archive.save_to(tmp.string());
     std::filesystem::rename(tmp, file);
@@ -218,8 +216,8 @@ std::vector<Batch> toBatches(const std::vector<observe::SampleTensors>& set,
   std::vector<Batch> out;
   for (std::size_t i = 0; i < set.size(); i += static_cast<std::size_t>(batch_size)) {
     const auto end = std::min(set.size(), i + static_cast<std::size_t>(batch_size));
-    out.push_back(toBatch({set.begin() + static_cast<long>(i), set.begin() + static_cast<long>(end)},
-                          spec));
+    out.push_back(
+        toBatch({set.begin() + static_cast<long>(i), set.begin() + static_cast<long>(end)}, spec));
   }
   return out;
 }
@@ -234,8 +232,8 @@ class Run {
 
   Status begin(bool resume) {
     if (resume) {
-      ORFIELD_RETURN_IF_ERROR(loadCheckpoint(f_.checkpoint, model_, *opt_, &it_, &samples_,
-                                             &wall_before_));
+      ORFIELD_RETURN_IF_ERROR(
+          loadCheckpoint(f_.checkpoint, model_, *opt_, &it_, &samples_, &wall_before_));
       auto log = readLog(f_.log, it_);
       if (!log) return log.status();
       log_ = std::move(*log);
@@ -254,12 +252,15 @@ class Run {
     if (!train_seqs) return train_seqs.status();
     auto val_seqs = recordTowns({c_.validation}, cache, log);
     if (!val_seqs) return val_seqs.status();
-    auto val = SampleStream::fixedSet(c_.data, *val_seqs, c_.validation_samples, c_.validation_seed);
+    auto val =
+        SampleStream::fixedSet(c_.data, *val_seqs, c_.validation_samples, c_.validation_seed);
     if (!val) return val.status().withContext("validation town " + c_.validation.name());
     validation_ = toBatches(*val, c_.network, c_.batch_size);
     identity_val_ = identityLoss(validation_);
-    say("validation set: " + std::to_string(val->size()) + " samples; loss of the initial field "
-        "itself (delta = 0): " + std::to_string(identity_val_));
+    say("validation set: " + std::to_string(val->size()) +
+        " samples; loss of the initial field "
+        "itself (delta = 0): " +
+        std::to_string(identity_val_));
     SampleStreamParams p = c_.data;
     p.seed = c_.seed * 7919u + static_cast<std::uint64_t>(it_);  // a fresh stream on resume
     auto stream = SampleStream::start(p, *train_seqs);
@@ -355,9 +356,11 @@ class Run {
                   ? static_cast<double>(c_.iterations - it_) * c_.batch_size / p.samples_per_s
                   : 0.0;
     last_loss_ = p.loss;
-    nlohmann::json r{{"iteration", it_},          {"loss", p.loss},
+    nlohmann::json r{{"iteration", it_},
+                     {"loss", p.loss},
                      {"lr", c_.lr * std::pow(1.0 - double(it_ - 1) / c_.iterations, c_.poly_power)},
-                     {"samples_per_s", p.samples_per_s}, {"data_wait_share", p.data_wait_share},
+                     {"samples_per_s", p.samples_per_s},
+                     {"data_wait_share", p.data_wait_share},
                      {"wall_s", wall()}};
     if (it_ % c_.validate_every == 0 || it_ == c_.iterations) {
       last_val_ = validationLoss(model_, validation_);

@@ -44,7 +44,8 @@ core::Expected<TrainingLabelParams> labelParamsFromYaml(const YAML::Node& l,
                  : k == "p_dropout"          ? &p.p_dropout
                  : k == "dropout_fraction"   ? &p.dropout_fraction
                                              : nullptr;
-    if (dv == nullptr) return core::invalidArgument(origin + ": labels." + k + " is not a known key");
+    if (dv == nullptr)
+      return core::invalidArgument(origin + ": labels." + k + " is not a known key");
     ORFIELD_RETURN_IF_ERROR(readKey(l, "labels", k, dv).withContext(origin));
   }
   ORFIELD_RETURN_IF_ERROR(p.validate().withContext(origin));

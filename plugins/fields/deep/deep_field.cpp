@@ -1,7 +1,7 @@
 // deep (DOr.): the learned orientation field. A trained DeepOrField network (orfield::learn)
 // predicts per cell the angle offset that turns the initial field into the road's direction;
-// the field is the rotated initial field, unit length (or the distance map's confidence), then the paper's 15 x 15
-// uniform filter. FS-DOr. is `masked` over `deep`.
+// the field is the rotated initial field, unit length (or the distance map's confidence), then the
+// paper's 15 x 15 uniform filter. FS-DOr. is `masked` over `deep`.
 #include "orfield/learn/field_model.hpp"
 #include "orfield/learn/shipped_model.hpp"
 #include "orfield/observe/field_builders.hpp"
@@ -25,9 +25,9 @@ struct Params {
       return orfield::core::invalidArgument("strength = '" + strength +
                                             "' must be unit or distance");
     if (uniform_filter_size < 1 || uniform_filter_size % 2 == 0)
-      return orfield::core::invalidArgument("uniform_filter_size = " +
-                                            std::to_string(uniform_filter_size) +
-                                            " must be an odd number >= 1");
+      return orfield::core::invalidArgument(
+          "uniform_filter_size = " + std::to_string(uniform_filter_size) +
+          " must be an odd number >= 1");
     return Status::ok();
   }
 };

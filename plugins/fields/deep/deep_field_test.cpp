@@ -17,8 +17,7 @@ class DeepField : public orfield_test::FieldSourceTest {
     const auto dir = std::filesystem::temp_directory_path() / "orfield_deep_field_test";
     std::filesystem::create_directories(dir);
     const auto file = dir / "tiny.pt";
-    EXPECT_TRUE(
-        orfield::learn::writeUntrainedModel(s, orfield_test::smallGrid(), file, 1).isOk());
+    EXPECT_TRUE(orfield::learn::writeUntrainedModel(s, orfield_test::smallGrid(), file, 1).isOk());
     return file.string();
   }
 };
@@ -57,9 +56,9 @@ TEST_F(DeepField, AModelForAnotherGridIsAClearError) {
   params["model"] = tinyModel();
   auto deep = load("DOr", "deep", params);
   ASSERT_TRUE(deep);
-  auto obs = orfield_test::makeScene([](double, double y) { return std::abs(y) < 3; },
-                                     {{-10, 0}, {10, 0}},
-                                     orfield::core::GridGeometry::centred(0.32, 80, 100));
+  auto obs =
+      orfield_test::makeScene([](double, double y) { return std::abs(y) < 3; }, {{-10, 0}, {10, 0}},
+                              orfield::core::GridGeometry::centred(0.32, 80, 100));
   orfield::core::OrField f;
   const auto st = deep->compute(obs, &f);
   ASSERT_FALSE(st.isOk());

@@ -7,8 +7,8 @@ namespace orfield::learn {
 namespace {
 
 TEST(Overfit, TinyNetworkHalvesItsLossOnAFixedScene) {
-  const std::vector<observe::SampleTensors> batch = {
-      test::turnSample(test::tinyGrid(), M_PI / 6), test::turnSample(test::tinyGrid(), M_PI / 6)};
+  const std::vector<observe::SampleTensors> batch = {test::turnSample(test::tinyGrid(), M_PI / 6),
+                                                     test::turnSample(test::tinyGrid(), M_PI / 6)};
   const std::vector<double> losses = overfit(test::tinySpec(), batch, 60, 1e-2, 0);
   ASSERT_EQ(losses.size(), 60u);
   EXPECT_GT(losses.front(), 0.05);  // +-30 deg is 1/6 half-turn: an untrained net is off

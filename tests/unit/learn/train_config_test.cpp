@@ -57,8 +57,8 @@ TEST(TrainConfig, NoTrainingOrValidationTownIsAnAblationTown) {
     towns.push_back(c->validation);
     for (const TownSpec& t : towns) {
       const std::string town = t.config.stem().string() + "_s" + std::to_string(t.seed);
-      EXPECT_EQ(evaluated.count(town), 0u) << f << " trains on " << town
-                                           << ", which an ablation config evaluates on";
+      EXPECT_EQ(evaluated.count(town), 0u)
+          << f << " trains on " << town << ", which an ablation config evaluates on";
     }
   }
 }
@@ -85,15 +85,15 @@ TEST_F(TrainConfigFile, UnknownKeyIsNamedWithTheFile) {
 }
 
 TEST_F(TrainConfigFile, ValidationTownMustNotBeATrainingTown) {
-  auto c = TrainConfig::fromFile(
-      write("data: {towns: [" + town() + "], validation: " + town() + "}\n"));
+  auto c =
+      TrainConfig::fromFile(write("data: {towns: [" + town() + "], validation: " + town() + "}\n"));
   ASSERT_FALSE(c);
   EXPECT_NE(c.status().message().find("also a training town"), std::string::npos);
 }
 
 TEST_F(TrainConfigFile, MissingSimConfigIsNamed) {
-  auto c = TrainConfig::fromFile(write("data: {towns: [{config: nowhere.yaml}], validation: " +
-                                       town() + "}\n"));
+  auto c = TrainConfig::fromFile(
+      write("data: {towns: [{config: nowhere.yaml}], validation: " + town() + "}\n"));
   ASSERT_FALSE(c);
   EXPECT_NE(c.status().message().find("nowhere.yaml"), std::string::npos);
 }
@@ -111,18 +111,22 @@ TEST_F(TrainConfigFile, AbsurdValuesAreRefused) {
 // A short real run on two 12-frame towns: stop after the first checkpoint, resume, finish.
 TEST_F(TrainConfigFile, StoppedRunResumesWithoutLosingOrRepeatingIterations) {
   const std::string sim = (kSource / "configs/sim/european.yaml").string();
-  auto c = TrainConfig::fromFile(write(
-      "name: tiny\nnetwork: {base_channels: 4, downsample: 8, depth: 1, context_blocks: 1}\n"
-      "data: {towns: [{config: " + sim + ", seed: 903, frames: 12}], validation: {config: " +
-      sim + ", seed: 904, frames: 12}, validation_samples: 2, pool_frames: 2, full_scans: 2}\n"
-      "optimiser: {iterations: 6, batch_size: 2}\n"
-      "run: {log_every: 1, validate_every: 3, checkpoint_every: 3}\n"));
+  auto c = TrainConfig::fromFile(
+      write("name: tiny\nnetwork: {base_channels: 4, downsample: 8, depth: 1, context_blocks: 1}\n"
+            "data: {towns: [{config: " +
+            sim + ", seed: 903, frames: 12}], validation: {config: " + sim +
+            ", seed: 904, frames: 12}, validation_samples: 2, pool_frames: 2, full_scans: 2}\n"
+            "optimiser: {iterations: 6, batch_size: 2}\n"
+            "run: {log_every: 1, validate_every: 3, checkpoint_every: 3}\n"));
   ASSERT_TRUE(c) << c.status().toString();
   const auto out = dir_.path / "run";
   std::atomic<bool> stop{false};
-  auto first = train(*c, out, false, "test", [&](const TrainProgress& p) {
-    if (p.iteration >= 3) stop = true;
-  }, &stop);
+  auto first = train(
+      *c, out, false, "test",
+      [&](const TrainProgress& p) {
+        if (p.iteration >= 3) stop = true;
+      },
+      &stop);
   ASSERT_TRUE(first) << first.status().toString();
   EXPECT_FALSE(first->finished);
   EXPECT_EQ(first->iteration, 3);

@@ -21,9 +21,9 @@ struct ORFIELD_API TrainingRecord {
   long iterations = 0;
   long samples = 0;
   int batch_size = 0;
-  double final_train_loss = 0.0;  // mean wrapped L1 over the last log window [half-turns]
-  double final_val_loss = 0.0;    // on the validation set [half-turns]
-  double identity_val_loss = 0.0; // the initial field itself (delta = 0) on the same set
+  double final_train_loss = 0.0;   // mean wrapped L1 over the last log window [half-turns]
+  double final_val_loss = 0.0;     // on the validation set [half-turns]
+  double identity_val_loss = 0.0;  // the initial field itself (delta = 0) on the same set
   double wall_s = 0.0;
   double samples_per_s = 0.0;
   std::string command;  // the command line that made the model

@@ -26,13 +26,12 @@ struct ORFIELD_API NetworkSpec {
   // "salsanext_lean": the same blocks on a coarser internal grid (defaults below), the
   // shipped default. Both are one module; the name picks the defaults fromYaml() starts from.
   std::string architecture = "salsanext_lean";
-  int base_channels = 16;   // channels of the context blocks; encoder doubles up to 8x
-  int downsample = 8;       // input cells per internal cell per axis (pixel unshuffle), 1 = none
-  int depth = 1;            // encoder levels with pooling (paper 4)
-  int context_blocks = 2;   // ResContextBlocks before the encoder (paper 3)
-  double dropout = 0.2;     // Dropout2d in the deeper encoder/decoder levels (paper 0.2)
-  std::vector<InputGroup> inputs = {InputGroup::kBev, InputGroup::kInitial,
-                                    InputGroup::kDistance};
+  int base_channels = 16;  // channels of the context blocks; encoder doubles up to 8x
+  int downsample = 8;      // input cells per internal cell per axis (pixel unshuffle), 1 = none
+  int depth = 1;           // encoder levels with pooling (paper 4)
+  int context_blocks = 2;  // ResContextBlocks before the encoder (paper 3)
+  double dropout = 0.2;    // Dropout2d in the deeper encoder/decoder levels (paper 0.2)
+  std::vector<InputGroup> inputs = {InputGroup::kBev, InputGroup::kInitial, InputGroup::kDistance};
 
   static NetworkSpec paper();  // salsanext, base 32, downsample 1, depth 4
   static NetworkSpec lean();   // salsanext_lean, base 16, downsample 8, depth 1, 2 context blocks

@@ -51,9 +51,9 @@ ORFIELD_API core::Expected<std::vector<std::filesystem::path>> recordTowns(
     const std::function<void(const std::string&)>& log = {});
 
 struct SampleStreamStats {
-  std::uint64_t frames = 0;        // frames loaded into the pool
-  std::uint64_t samples = 0;       // samples handed out
-  std::uint64_t without_route = 0; // label draws that found no route (redrawn)
+  std::uint64_t frames = 0;         // frames loaded into the pool
+  std::uint64_t samples = 0;        // samples handed out
+  std::uint64_t without_route = 0;  // label draws that found no route (redrawn)
 };
 
 class ORFIELD_API SampleStream {

@@ -21,18 +21,18 @@ namespace orfield::learn {
 struct ORFIELD_API TrainConfig {
   std::string name = "deeporfield";
   NetworkSpec network;
-  SampleStreamParams data;       // towns, observation grid, labels, pool, workers
-  TownSpec validation;           // never one of the training towns
+  SampleStreamParams data;  // towns, observation grid, labels, pool, workers
+  TownSpec validation;      // never one of the training towns
   int validation_samples = 24;
   std::uint64_t validation_seed = 12345;
   long iterations = 6000;
   int batch_size = 8;
-  double lr = 1e-3;              // backbone (paper: 1e-4 x backbone multiplier 10)
-  double head_lr = 1e-4;         // the 1x1 head
+  double lr = 1e-3;       // backbone (paper: 1e-4 x backbone multiplier 10)
+  double head_lr = 1e-4;  // the 1x1 head
   double weight_decay = 1e-4;
-  double poly_power = 0.9;       // lr (1 - it / iterations)^power
-  double grad_clip = 1.0;        // full-model L2 norm
-  int threads = 1;               // LibTorch intra-op threads (the workers take the other cores)
+  double poly_power = 0.9;  // lr (1 - it / iterations)^power
+  double grad_clip = 1.0;   // full-model L2 norm
+  int threads = 1;          // LibTorch intra-op threads (the workers take the other cores)
   int log_every = 20;
   int validate_every = 200;
   int checkpoint_every = 100;
@@ -50,28 +50,27 @@ struct ORFIELD_API TrainConfig {
 
 struct TrainProgress {
   long iteration = 0, iterations = 0;
-  double loss = 0.0;      // mean of the last log window [half-turns]
-  double val_loss = -1;   // last validation, -1 = none yet
+  double loss = 0.0;     // mean of the last log window [half-turns]
+  double val_loss = -1;  // last validation, -1 = none yet
   double samples_per_s = 0.0;
   double eta_s = 0.0;
   double data_wait_share = 0.0;  // share of the window spent waiting for samples
-  std::string message;            // a line to log (town recorded, checkpoint, resume), or ""
+  std::string message;           // a line to log (town recorded, checkpoint, resume), or ""
 };
 
 struct TrainSummary {
-  long iteration = 0;       // reached
-  bool finished = false;    // false: stopped on request, resume with --resume
+  long iteration = 0;           // reached
+  bool finished = false;        // false: stopped on request, resume with --resume
   std::filesystem::path model;  // model.pt when finished
   ModelCard card;
 };
 
 // Trains into `out` (created). resume: goes on from out/checkpoint.pt (same config required).
 // `stop` (may be null) is polled every iteration: set it to checkpoint and return early.
-ORFIELD_API core::Expected<TrainSummary> train(const TrainConfig& config,
-                                               const std::filesystem::path& out, bool resume,
-                                               const std::string& command_line,
-                                               const std::function<void(const TrainProgress&)>& progress,
-                                               const std::atomic<bool>* stop = nullptr);
+ORFIELD_API core::Expected<TrainSummary> train(
+    const TrainConfig& config, const std::filesystem::path& out, bool resume,
+    const std::string& command_line, const std::function<void(const TrainProgress&)>& progress,
+    const std::atomic<bool>* stop = nullptr);
 
 // The training step of train() repeated `steps` times on fixed samples (the same batch every
 // step): the loss before each step. For tests and for checking that a network can fit at all.
