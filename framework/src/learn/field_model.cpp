@@ -126,15 +126,14 @@ core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<f
 
 core::Expected<core::OrField> FieldModel::predictField(const core::Observation& obs,
                                                        int threads) const {
+  if (!obs.initial_field) {  // a -initial model still rotates the initial field
+    return core::failedPrecondition(
+        "the learned field rotates the initial field; the observation has none");
+  }
   auto input = inputOf(obs);
   if (!input) return input.status();
   auto delta = predictOffset(*input, threads);
   if (!delta) return delta.status();
-  if (!obs.initial_field) {  // a -initial model still rotates the initial field
-    return core::failedPrecondition(
-        "the learned field rotates the initial field; the "
-        "observation has none");
-  }
   return applyOffset(*obs.initial_field, *delta);
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "orfield/config/yaml_read.hpp"
+
 namespace orfield::learn {
 
 namespace {
@@ -9,16 +11,6 @@ namespace {
 core::Status rangeError(const std::string& key, double value, const std::string& allowed) {
   return core::invalidArgument("network." + key + " = " + std::to_string(value) + " must be " +
                                allowed);
-}
-
-template <class T>
-core::Status readValue(const YAML::Node& node, const std::string& key, T* out) {
-  try {
-    *out = node.as<T>();
-  } catch (const YAML::Exception&) {
-    return core::invalidArgument("network." + key + " has the wrong type");
-  }
-  return core::Status::ok();
 }
 
 core::Status readInputs(const YAML::Node& node, std::vector<InputGroup>* out) {
@@ -134,7 +126,7 @@ core::Expected<NetworkSpec> NetworkSpec::fromYaml(const YAML::Node& node) {
   if (!node.IsMap()) return core::invalidArgument("network must be a map");
   if (node["architecture"]) {
     std::string a;
-    ORFIELD_RETURN_IF_ERROR(readValue(node["architecture"], "architecture", &a));
+    ORFIELD_RETURN_IF_ERROR(config::readOptional(node, "architecture", "network.architecture", &a));
     if (a == "salsanext")
       s = paper();
     else if (a == "salsanext_lean")
@@ -147,15 +139,15 @@ core::Expected<NetworkSpec> NetworkSpec::fromYaml(const YAML::Node& node) {
     const YAML::Node v = kv.second;
     if (k == "architecture") continue;
     if (k == "base_channels")
-      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.base_channels));
+      ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.base_channels));
     else if (k == "downsample")
-      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.downsample));
+      ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.downsample));
     else if (k == "depth")
-      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.depth));
+      ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.depth));
     else if (k == "context_blocks")
-      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.context_blocks));
+      ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.context_blocks));
     else if (k == "dropout")
-      ORFIELD_RETURN_IF_ERROR(readValue(v, k, &s.dropout));
+      ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.dropout));
     else if (k == "inputs")
       ORFIELD_RETURN_IF_ERROR(readInputs(v, &s.inputs));
     else

@@ -1,4 +1,5 @@
 // TrainConfig: the `orfield train` file (configs/train/*.yaml).
+#include "orfield/config/yaml_read.hpp"
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/learn/trainer.hpp"
 #include "orfield/observe/dataset_builder.hpp"
@@ -9,31 +10,15 @@ namespace {
 
 using core::Status;
 
-// Reads node[key] into *out when present; a wrong type names section.key.
+// node[key] into *out when present; errors name section.key.
 template <class T>
 Status readKey(const YAML::Node& node, const std::string& section, const std::string& key, T* out) {
-  if (!node[key]) return Status::ok();
-  try {
-    *out = node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    return core::invalidArgument(section + "." + key + " has the wrong type");
-  }
-  return Status::ok();
+  return config::readOptional(node, key, section.empty() ? key : section + "." + key, out);
 }
 
 Status onlyKeys(const YAML::Node& node, const std::string& section,
                 const std::vector<std::string>& keys) {
-  if (!node) return Status::ok();
-  if (!node.IsMap()) return core::invalidArgument(section + " must be a map");
-  for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
-    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
-      std::string known;
-      for (const auto& s : keys) known += (known.empty() ? "" : ", ") + s;
-      return core::invalidArgument(section + "." + k + " is not a known key (" + known + ")");
-    }
-  }
-  return Status::ok();
+  return config::checkKnownKeys(node, section, keys);
 }
 
 core::Expected<TownSpec> readTown(const YAML::Node& node, const std::string& where,

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -62,12 +63,14 @@ std::unique_ptr<torch::optim::AdamW> makeOptimiser(net::OrFieldNet& model, const
   return std::make_unique<torch::optim::AdamW>(std::move(groups));
 }
 
-void setPolyLr(torch::optim::AdamW& opt, const TrainConfig& c, long it) {
+// Sets both groups' learning rate for iteration `it`; returns the backbone's.
+double setPolyLr(torch::optim::AdamW& opt, const TrainConfig& c, long it) {
   const double f =
       std::pow(1.0 - static_cast<double>(it) / static_cast<double>(c.iterations), c.poly_power);
   auto& groups = opt.param_groups();
   static_cast<torch::optim::AdamWOptions&>(groups[0].options()).lr(c.lr * f);
   static_cast<torch::optim::AdamWOptions&>(groups[1].options()).lr(c.head_lr * f);
+  return c.lr * f;
 }
 
 // The same loss for delta = 0, i.e. of the initial field itself: what the network must beat.
@@ -328,7 +331,7 @@ class Run {
     }
     wait_s_ += secondsSince(t0);
     const Batch b = toBatch(samples, c_.network);
-    setPolyLr(*opt_, c_, it_);
+    lr_ = setPolyLr(*opt_, c_, it_);
     opt_->zero_grad();
     const torch::Tensor loss = net::wrappedL1(model_->forward(b.input), b.target, b.mask);
     if (!std::isfinite(loss.item<double>())) {
@@ -358,7 +361,7 @@ class Run {
     last_loss_ = p.loss;
     nlohmann::json r{{"iteration", it_},
                      {"loss", p.loss},
-                     {"lr", c_.lr * std::pow(1.0 - double(it_ - 1) / c_.iterations, c_.poly_power)},
+                     {"lr", lr_},
                      {"samples_per_s", p.samples_per_s},
                      {"data_wait_share", p.data_wait_share},
                      {"wall_s", wall()}};
@@ -406,7 +409,7 @@ class Run {
   std::vector<Batch> validation_;
   std::vector<nlohmann::json> log_;
   long it_ = 0, samples_ = 0;
-  double identity_val_ = 0.0;
+  double identity_val_ = 0.0, lr_ = 0.0;  // lr_: the backbone's, last step
   double wall_before_ = 0.0, window_loss_ = 0.0, wait_s_ = 0.0, last_loss_ = 0.0, last_val_ = -1;
   int window_steps_ = 0;
   Clock::time_point window_start_ = Clock::now(), run_start_ = Clock::now();
@@ -423,7 +426,6 @@ core::Expected<TrainSummary> train(const TrainConfig& c, const std::filesystem::
   ORFIELD_RETURN_IF_ERROR(prepareFolder(c, files, resume));
   torch::manual_seed(c.seed);
   at::globalContext().setFlushDenormal(true);  // tiny gradients must not fall to the slow path
-  torch::set_num_threads(c.threads);
   Run run(c, files, progress);
   ORFIELD_RETURN_IF_ERROR(run.begin(resume));
   ORFIELD_RETURN_IF_ERROR(run.prepareData(c.town_cache.empty() ? out / "towns" : c.town_cache));

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "orfield/config/yaml_read.hpp"
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/dataset_format.hpp"
@@ -17,13 +18,7 @@ namespace {
 template <class T>
 core::Status readKey(const YAML::Node& node, const std::string& section, const std::string& key,
                      T* out) {
-  if (!node[key]) return core::Status::ok();
-  try {
-    *out = node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    return core::invalidArgument(section + "." + key + " has the wrong type");
-  }
-  return core::Status::ok();
+  return config::readOptional(node, key, section + "." + key, out);
 }
 
 }  // namespace
