@@ -10,8 +10,9 @@
 // pages instead of returning them after 10 s (its default). With the default, LibTorch's
 // per-call buffers fault in again every training step: 8 samples/s instead of 32 for the lean
 // network (docs/deep-field.md). glibc ignores the symbol and gets configureAllocator() instead.
-extern "C" [[gnu::visibility("default")]] const char* malloc_conf =
-    "dirty_decay_ms:-1,muzzy_decay_ms:-1";
+extern "C" {
+[[gnu::visibility("default")]] const char* malloc_conf = "dirty_decay_ms:-1,muzzy_decay_ms:-1";
+}
 
 int main(int argc, char** argv) {
   orfield::core::configureAllocator();  // per-frame grids: no page faults for every new one
