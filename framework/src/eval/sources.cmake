@@ -1,12 +1,14 @@
-# framework/src/eval: metrics, ground truth, categories, trajectory fusion and the trajectory
-# picture of the evaluation harness. OpenCV is used by trajectory_picture.cpp only.
+# framework/src/eval: metrics, ground truth, categories, trajectory fusion, the trajectory
+# picture of the evaluation harness and the route-error statistics. OpenCV is used by
+# trajectory_picture.cpp only.
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/metrics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/category.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ground_truth.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fusion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/trajectory_picture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/route_error.cpp
 )
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-target_link_libraries(orfield_framework PRIVATE opencv_core opencv_imgproc)
+target_link_libraries(orfield_framework PRIVATE opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 target_include_directories(orfield_framework SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
