@@ -9,9 +9,10 @@ target_sources(orfield_framework PRIVATE
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/field_bezier.cpp
   ${CMAKE_CURRENT_LIST_DIR}/field_rrt_star.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/authors_rrt.cpp
 )
 
-# Pictures of planning results: the plan area's only OpenCV user.
+# OpenCV: pictures of planning results, and cv::circle for the authors' pseudo targets.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 target_sources(orfield_framework PRIVATE ${CMAKE_CURRENT_LIST_DIR}/plan_picture.cpp)
 target_include_directories(orfield_framework SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -21,7 +21,7 @@ orfield::plugin::PlanResult planLeftTurn(orfield::plugin::Planner& planner, std:
 }
 
 TEST(FieldRrtStarPlugin, EveryProfilePlansALeftTurn) {
-  for (const char* profile : {"paper_kitti", "paper_campus", "authors_code"}) {
+  for (const char* profile : {"paper_kitti", "paper_campus", "authors_code", "authors_exact"}) {
     orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
     YAML::Node params;
     params["profile"] = profile;
@@ -41,6 +41,22 @@ TEST(FieldRrtStarPlugin, TheSameSeedGivesTheSamePath) {
   const auto a = planLeftTurn(*planner, 11), b = planLeftTurn(*planner, 11);
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path.points[i], b.path.points[i]);
+}
+
+TEST(FieldRrtStarPlugin, AuthorsExactSwitchesReachThePlanner) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  YAML::Node params;
+  params["profile"] = "authors_exact";
+  auto exact =
+      orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "field_rrt_star", params);
+  params["exact_sampler"] = "seeded";
+  auto seeded =
+      orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "field_rrt_star", params);
+  ASSERT_TRUE(exact && seeded);
+  const auto a = planLeftTurn(*exact, 1), b = planLeftTurn(*exact, 2);
+  const auto c = planLeftTurn(*seeded, 1), d = planLeftTurn(*seeded, 2);
+  EXPECT_EQ(a.path.points, b.path.points) << "std::srand(0) on every frame";
+  EXPECT_NE(c.path.points, d.path.points) << "seeded: the frame's seed picks the sequence";
 }
 
 TEST(FieldRrtStarPlugin, ReportsANanFieldAsAStatus) {

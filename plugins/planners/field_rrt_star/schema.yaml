@@ -3,11 +3,15 @@ parameters:
   profile:
     type: string
     default: paper_kitti
-    enum: [paper_kitti, paper_campus, authors_code, custom]
+    enum: [paper_kitti, paper_campus, authors_code, authors_exact, custom]
     description: >-
-      Step / neighbour radius: paper_kitti 1 m / 2 m and paper_campus 0.75 m / 1.5 m (the paper's
-      text), authors_code 1.98 m / 3.97 m on 2x2 block means (what the released code does). Any
-      profile but custom overrides step_m, neighbour_radius_m, radius_m and downsample.
+      Step / neighbour radius of the own compact tree: paper_kitti 1 m / 2 m and paper_campus
+      0.75 m / 1.5 m (the paper's text), authors_code 1.98 m / 3.97 m on 2x2 block means (the
+      released code's sizes). authors_exact runs the authors' planner to the letter
+      (method-reference §5.2: their random sequence, nearest rule, Bresenham edges, pseudo targets
+      joining the tree, output selection), set by the exact_* switches below and ignoring the
+      own tree's parameters. Any profile but custom overrides step_m, neighbour_radius_m,
+      radius_m and downsample.
   iterations:
     type: int
     default: 1000
@@ -58,3 +62,39 @@ parameters:
     type: bool
     default: true
     description: Keep the tree edges in the debug record (for pictures).
+  exact_sampler:
+    type: string
+    default: glibc_srand0
+    enum: [glibc_srand0, seeded]
+    description: >-
+      authors_exact only. glibc_srand0 replays std::srand(0) on [0,1]^2 with rejection to the disc
+      (the same sequence every frame, as the authors); seeded draws from the experiment and frame
+      seed, as the own tree.
+  exact_same_cell_bonus:
+    type: bool
+    default: true
+    description: authors_exact only. Nearest node - a node in the sample's cell wins (the authors' -1 bonus).
+  exact_edge_cells:
+    type: string
+    default: bresenham
+    enum: [bresenham, exact]
+    description: >-
+      authors_exact only. Cells an edge's energy sums over - Bresenham from end cell to end cell,
+      both counted (the authors'), or every cell the segment crosses (the own tree's).
+  exact_targets_join_tree:
+    type: bool
+    default: true
+    description: >-
+      authors_exact only. Pseudo targets become tree nodes with choose-parent and rewire, and the
+      path ends at the least-energy node on the circle (the authors'); false connects each target
+      without adding it (the own tree's).
+  exact_root_cone_deg:
+    type: double
+    default: 180.0
+    min: 1.0
+    max: 180.0
+    description: authors_exact only. Edges leaving the start stay within this angle of the heading [deg] (180 = none, the authors').
+  exact_downsample:
+    type: bool
+    default: true
+    description: authors_exact only. Search on 2x2 block means (the authors' ScaleRRT).

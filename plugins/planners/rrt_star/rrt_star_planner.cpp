@@ -1,6 +1,9 @@
-// rrt_star: the paper's Modular point planner (Mo.): OMPL RRT*, shortest path from the start to
-// the local target (the last point of the OSM route window) with a validity checker on the free
-// space. OMPL stays inside this file; OMPL's console goes to the plugin's logger.
+// rrt_star: the paper's Modular point planner (Mo.). Profile authors_exact (the default) runs it
+// as the authors did (method-reference §5.4 row `ogm`): their RRT* in shortest-path mode, tree
+// restricted to drivable cells, path to the node nearest the last local OSM point
+// (orfield::plan::planAuthorsRrt). Profile ompl: OMPL's RRT*, shortest path from the start to
+// that point with a validity checker on the free space. OMPL stays inside this file; OMPL's
+// console goes to the plugin's logger.
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
@@ -15,6 +18,7 @@
 #include <cmath>
 
 #include "orfield/log/logging.hpp"
+#include "orfield/plan/authors_rrt.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plugin/register.hpp"
 
@@ -88,6 +92,9 @@ class RrtStarPlanner : public orfield::plugin::Planner {
  public:
   Status configure(const orfield::plugin::PluginContext& context) override {
     const YAML::Node& p = context.params;
+    exact_ = p["profile"].as<std::string>() == "authors_exact";
+    exact_params_ = orfield::plan::authorsModularParams();
+    exact_params_.iterations = p["iterations"].as<int>();
     params_.iterations = p["iterations"].as<int>();
     params_.range_m = p["range_m"].as<double>();
     params_.goal_tolerance_m = p["goal_tolerance_m"].as<double>();
@@ -96,11 +103,19 @@ class RrtStarPlanner : public orfield::plugin::Planner {
     params_.rewire_factor = p["rewire_factor"].as<double>();
     if (context.logger) orfield::log::routeOmplOutput(context.logger);
     seed_ = context.seed;
+    if (exact_) return exact_params_.validate().withContext("planners." + context.id);
     return params_.validate().withContext("planners." + context.id);
   }
 
   Status plan(const orfield::plugin::PlanRequest& request,
               orfield::plugin::PlanResult* result) override {
+    if (exact_) return orfield::plan::planAuthorsRrt(request, exact_params_, result);
+    return planOmpl(request, result);
+  }
+
+ private:
+  Status planOmpl(const orfield::plugin::PlanRequest& request,
+                  orfield::plugin::PlanResult* result) {
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed_ms = [&] {
       return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
@@ -230,12 +245,14 @@ class RrtStarPlanner : public orfield::plugin::Planner {
     return Status::ok();
   }
 
- private:
   Params params_;
+  bool exact_ = true;
+  orfield::plan::AuthorsRrtParams exact_params_;
   std::uint64_t seed_ = 0;
 };
 
 }  // namespace orfield_rrt_star
 
 ORFIELD_REGISTER_PLANNER(orfield_rrt_star::RrtStarPlanner, "rrt_star",
-                         "Modular RRT* (OMPL): shortest free-space path to the local route target");
+                         "Modular RRT*: shortest free-space path towards the local route target "
+                         "(the authors' planner, or OMPL's)");

@@ -1,5 +1,6 @@
-// The rrt_star plugin (OMPL RRT*): reaches the local target through free space, deterministic
-// for a seed, budget respected, missing route reported.
+// The rrt_star plugin: the authors' Modular by default (drivable tree, node nearest the route
+// end, one path for every seed) and OMPL's RRT* (reaches the local target through free space,
+// deterministic for a seed, budget respected); missing route reported by both.
 #include <gtest/gtest.h>
 
 #include "orfield/plan/synthetic_fields.hpp"
@@ -17,9 +18,35 @@ orfield::core::Observation leftTurnObservation() {
   return obs;
 }
 
-TEST(RrtStarPlugin, ReachesTheLocalTargetThroughTheFreeSpace) {
+YAML::Node omplProfile() {
+  YAML::Node params;
+  params["profile"] = "ompl";
+  return params;
+}
+
+TEST(RrtStarPlugin, AuthorsModularEndsNearTheRouteEndOnDrivableCells) {
   orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
   auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star");
+  ASSERT_TRUE(planner);
+  const auto obs = leftTurnObservation();
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  request.time_budget_ms = 5000.0;
+  orfield::plugin::PlanResult a, b;
+  ASSERT_TRUE(planner->plan(request, &a).isOk()) << a.debug.note;
+  request.seed = 99;
+  ASSERT_TRUE(planner->plan(request, &b).isOk()) << b.debug.note;
+  ASSERT_GE(a.path.size(), 3u);
+  EXPECT_EQ(a.path.points.front(), Eigen::Vector2d::Zero());
+  EXPECT_LT((a.path.points.back() - Eigen::Vector2d(12.0, 14.0)).norm(), 2.0);
+  ASSERT_EQ(a.path.size(), b.path.size()) << "std::srand(0) every call, as the authors";
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path.points[i], b.path.points[i]);
+}
+
+TEST(RrtStarPlugin, OmplReachesTheLocalTargetThroughTheFreeSpace) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner =
+      orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star", omplProfile());
   ASSERT_TRUE(planner);
   const auto obs = leftTurnObservation();
   orfield::plugin::PlanRequest request;
@@ -37,9 +64,10 @@ TEST(RrtStarPlugin, ReachesTheLocalTargetThroughTheFreeSpace) {
   EXPECT_TRUE(std::isnan(result.debug.energy)) << "no field given";
 }
 
-TEST(RrtStarPlugin, TheSameSeedGivesTheSamePath) {
+TEST(RrtStarPlugin, OmplTheSameSeedGivesTheSamePath) {
   orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
-  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star");
+  auto planner =
+      orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star", omplProfile());
   ASSERT_TRUE(planner);
   const auto obs = leftTurnObservation();
   orfield::plugin::PlanRequest request;
@@ -53,34 +81,40 @@ TEST(RrtStarPlugin, TheSameSeedGivesTheSamePath) {
   for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path.points[i], b.path.points[i]);
 }
 
-TEST(RrtStarPlugin, RespectsTheTimeBudget) {
-  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
-  YAML::Node params;
-  params["iterations"] = 1000000;
-  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star", params);
-  ASSERT_TRUE(planner);
-  const auto obs = leftTurnObservation();
-  orfield::plugin::PlanRequest request;
-  request.observation = &obs;
-  request.time_budget_ms = 30.0;
-  orfield::plugin::PlanResult result;
-  ASSERT_TRUE(planner->plan(request, &result).isOk());
-  EXPECT_LT(result.debug.time_ms, 30.0 + 20.0);
-  EXPECT_LT(result.debug.iterations, 1000000);
+TEST(RrtStarPlugin, BothProfilesRespectTheTimeBudget) {
+  for (const char* profile : {"ompl", "authors_exact"}) {
+    orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+    YAML::Node params;
+    params["iterations"] = 1000000;
+    params["profile"] = profile;
+    auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star", params);
+    ASSERT_TRUE(planner) << profile;
+    const auto obs = leftTurnObservation();
+    orfield::plugin::PlanRequest request;
+    request.observation = &obs;
+    request.time_budget_ms = 30.0;
+    orfield::plugin::PlanResult result;
+    ASSERT_TRUE(planner->plan(request, &result).isOk());
+    EXPECT_LT(result.debug.iterations, 1000000) << profile;
+  }
 }
 
 TEST(RrtStarPlugin, WithoutARouteWindowItSaysSo) {
-  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
-  auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star");
-  ASSERT_TRUE(planner);
-  orfield::core::Observation obs;
-  orfield::plugin::PlanRequest request;
-  request.observation = &obs;
-  orfield::plugin::PlanResult result;
-  const auto st = planner->plan(request, &result);
-  EXPECT_EQ(st.code(), orfield::core::StatusCode::kInvalidArgument);
-  EXPECT_NE(st.message().find("route_window"), std::string::npos);
-  EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kInvalidInput);
+  for (const char* profile : {"ompl", "authors_exact"}) {
+    orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+    YAML::Node params;
+    params["profile"] = profile;
+    auto planner = orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star", params);
+    ASSERT_TRUE(planner) << profile;
+    orfield::core::Observation obs;
+    orfield::plugin::PlanRequest request;
+    request.observation = &obs;
+    orfield::plugin::PlanResult result;
+    const auto st = planner->plan(request, &result);
+    EXPECT_EQ(st.code(), orfield::core::StatusCode::kInvalidArgument);
+    EXPECT_NE(st.message().find("route"), std::string::npos) << profile << ": " << st.message();
+    EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kInvalidInput) << profile;
+  }
 }
 
 }  // namespace

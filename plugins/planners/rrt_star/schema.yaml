@@ -1,5 +1,14 @@
 # Parameters of the `rrt_star` planner (the paper's Modular baseline Mo., method-reference §5.4).
 parameters:
+  profile:
+    type: string
+    default: authors_exact
+    enum: [authors_exact, ompl]
+    description: >-
+      authors_exact - the authors' Modular (their RRT* in shortest-path mode on 2x2 block means,
+      std::srand(0)'s samples, tree restricted to drivable cells, path to the node nearest the last
+      local OSM point; method-reference §5.4). ompl - OMPL's RRT* to that point (capped at
+      max_target_distance_m) with the parameters below. authors_exact uses only iterations.
   iterations:
     type: int
     default: 1000

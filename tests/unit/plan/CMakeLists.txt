@@ -7,4 +7,5 @@ orfield_add_test(plan_unit_test SOURCES
   field_filters_test.cpp
   field_bezier_test.cpp
   field_rrt_star_test.cpp
+  authors_rrt_test.cpp
   plan_picture_test.cpp)
