@@ -24,6 +24,9 @@ core::Status OsmNoiseParams::validate() const {
     return bad("spurious_ways", spurious_ways, "[0, 1000]");
   if (!(centreline_shift_m >= 0 && centreline_shift_m <= 10))
     return bad("centreline_shift_m", centreline_shift_m, "[0, 10]");
+  if (!(warp_m >= 0 && warp_m <= 50)) return bad("warp_m", warp_m, "[0, 50]");
+  if (!(warp_wavelength_m >= 10 && warp_wavelength_m <= 100000))
+    return bad("warp_wavelength_m", warp_wavelength_m, "[10, 100000]");
   return core::Status::ok();
 }
 
@@ -51,6 +54,10 @@ core::Expected<OsmNoiseParams> osmNoiseParamsFromYaml(const YAML::Node& node,
         p.spurious_ways = kv.second.as<int>();
       else if (key == "centreline_shift_m")
         p.centreline_shift_m = kv.second.as<double>();
+      else if (key == "warp_m")
+        p.warp_m = kv.second.as<double>();
+      else if (key == "warp_wavelength_m")
+        p.warp_wavelength_m = kv.second.as<double>();
       else
         return core::invalidArgument(origin + ": unknown key osm_noise." + key);
     } catch (const YAML::Exception&) {
@@ -60,6 +67,37 @@ core::Expected<OsmNoiseParams> osmNoiseParamsFromYaml(const YAML::Node& node,
   ORFIELD_RETURN_IF_ERROR(p.validate().withContext(origin));
   return p;
 }
+
+namespace {
+
+// Displacement field d(p) = sum_k a u_k cos(w_k . p + phi_k): smooth over the wavelength, RMS
+// warp_m per axis (each mode adds a^2 / 2 to the mean square of the norm, split over two axes).
+// Its own generator, so the other draws do not depend on whether the warp is on.
+void applyWarp(const OsmNoiseParams& params, std::uint64_t seed, geo::RoadGraph* g) {
+  std::mt19937_64 rng(seed ^ 0x3A9F0C1D5E7B2468ull);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  constexpr int kModes = OsmNoiseParams::kWarpModes;
+  const double a = params.warp_m * std::sqrt(4.0 / kModes);
+  struct Mode {
+    Eigen::Vector2d u, w;
+    double phase;
+  };
+  std::vector<Mode> modes;
+  for (int k = 0; k < kModes; ++k) {
+    const double du = 2 * M_PI * u01(rng), dw = 2 * M_PI * u01(rng);
+    const double lambda = params.warp_wavelength_m * (0.5 + u01(rng));
+    modes.push_back({Eigen::Vector2d(std::cos(du), std::sin(du)),
+                     (2 * M_PI / lambda) * Eigen::Vector2d(std::cos(dw), std::sin(dw)),
+                     2 * M_PI * u01(rng)});
+  }
+  for (auto& node : g->nodes) {
+    Eigen::Vector2d d = Eigen::Vector2d::Zero();
+    for (const Mode& m : modes) d += a * std::cos(m.w.dot(node.xy) + m.phase) * m.u;
+    node.xy += d;
+  }
+}
+
+}  // namespace
 
 core::Path routeAlongWays(const geo::RoadGraph& graph, const std::vector<RouteLeg>& legs) {
   core::Path out;
@@ -101,6 +139,7 @@ core::Expected<NoisyOsm> applyOsmNoise(const geo::RoadGraph& truth,
     node.xy = rot * (node.xy - centre) + centre + offset +
               params.jitter_m * Eigen::Vector2d(gauss(rng), gauss(rng));
   }
+  if (params.warp_m > 0) applyWarp(params, seed, &g);
   std::set<std::size_t> on_route;
   for (const auto& l : legs) on_route.insert(l.road);
   // Per-way centreline shift and decimation; shape nodes belong to one way each.

@@ -87,4 +87,57 @@ TEST(OsmNoise, OffsetAndRotationWithinBoundsAndRouteFollowsTheNoisyWays) {
   EXPECT_FALSE(bad);
 }
 
+TEST(OsmNoise, WarpOffLeavesEveryOtherDrawUnchanged) {
+  auto r = planEgoRoute(testTown(), EgoParams{}, 2);
+  ASSERT_TRUE(r);
+  const auto truth = testTown().toRoadGraph(48.98, 8.39);
+  auto p = osmNoiseParamsFromYaml(YAML::Load("{warp_m: 0, warp_wavelength_m: 250}"), "n.yaml");
+  ASSERT_TRUE(p) << p.status().message();
+  auto a = applyOsmNoise(truth, r->legs, OsmNoiseParams{}, 5);
+  auto b = applyOsmNoise(truth, r->legs, *p, 5);
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->route.size(), b->route.size());
+  for (std::size_t i = 0; i < a->route.size(); ++i) {
+    EXPECT_EQ(a->route.points[i], b->route.points[i]) << i;
+  }
+}
+
+TEST(OsmNoise, WarpIsSmoothWithTheConfiguredRms) {
+  auto r = planEgoRoute(testTown(), EgoParams{}, 2);
+  ASSERT_TRUE(r);
+  const auto truth = testTown().toRoadGraph(48.98, 8.39);
+  OsmNoiseParams off;  // everything else off: the route moves by the warp alone
+  off.offset_min_m = off.offset_max_m = 0;
+  off.rotation_max_deg = off.jitter_m = off.decimation_m = off.centreline_shift_m = 0;
+  off.spurious_ways = 0;
+  OsmNoiseParams on = off;
+  on.warp_m = 4.0;
+  on.warp_wavelength_m = 400.0;
+  double ms = 0.0, max_step_change = 0.0;
+  std::size_t n = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    auto a = applyOsmNoise(truth, r->legs, off, seed);
+    auto b = applyOsmNoise(truth, r->legs, on, seed);
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(a->route.size(), b->route.size());
+    for (std::size_t i = 0; i < a->route.size(); ++i) {
+      const Eigen::Vector2d d = b->route.points[i] - a->route.points[i];
+      ms += d.squaredNorm();
+      ++n;
+      if (i == 0) continue;
+      const double step = (a->route.points[i] - a->route.points[i - 1]).norm();
+      const Eigen::Vector2d dp = b->route.points[i - 1] - a->route.points[i - 1];
+      // The displacement changes by at most |grad| x step; 4 waves of amplitude 4 m and
+      // wavelength >= 200 m have |grad| <= 4 x 4 x 2 pi / 200 = 0.50.
+      if (step > 0) max_step_change = std::max(max_step_change, (d - dp).norm() / step);
+    }
+  }
+  const double rms_per_axis = std::sqrt(ms / static_cast<double>(n) / 2.0);
+  EXPECT_GT(rms_per_axis, 2.0);
+  EXPECT_LT(rms_per_axis, 7.0);
+  EXPECT_LT(max_step_change, 0.51);
+  EXPECT_FALSE(osmNoiseParamsFromYaml(YAML::Load("{warp_m: -1}"), "n.yaml"));
+  EXPECT_FALSE(osmNoiseParamsFromYaml(YAML::Load("{warp_wavelength_m: 1}"), "n.yaml"));
+}
+
 }  // namespace

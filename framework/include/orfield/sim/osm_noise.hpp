@@ -1,7 +1,8 @@
 // OSM noise: what a real map gets wrong about the roads. Applied to the town's noise-free road
 // graph: a global offset (1-6 m) and rotation (<= 3 deg), per-vertex jitter, vertex decimation
-// (coarse polylines), missing side branches, spurious ways and a per-way centreline shift. All
-// seeded; distances [m], angles [deg].
+// (coarse polylines), missing side branches, spurious ways and a per-way centreline shift, and
+// optionally a smooth warp (a registration error that wanders along the route, as the real OSM
+// routes of KITTI do; docs/sim-ordering.md). All seeded; distances [m], angles [deg].
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -26,6 +27,12 @@ struct OsmNoiseParams {
   double missing_branch_probability = 0.1;  // ways off the route dropped
   int spurious_ways = 3;
   double centreline_shift_m = 1.0;  // per-way lateral shift, uniform in +-this
+  // Smooth warp: every node moves by a sum of `kWarpModes` random plane waves whose wavelengths
+  // are uniform in [0.5, 1.5] x warp_wavelength_m; warp_m is the RMS per axis (0 = off, the
+  // default, which leaves every other draw unchanged).
+  double warp_m = 0.0;
+  double warp_wavelength_m = 400.0;
+  static constexpr int kWarpModes = 4;
 
   core::Status validate() const;
 };
