@@ -75,7 +75,7 @@ TEST(SimConfig, RejectsBadValuesNamingFileAndKey) {
 }
 
 TEST(SimConfig, ShippedConfigsLoad) {
-  for (const char* name : {"european.yaml", "suburban.yaml"}) {
+  for (const char* name : {"european.yaml", "suburban.yaml", "suburban_kitti.yaml"}) {
     auto cfg = loadSimConfig(std::filesystem::path(ORFIELD_SOURCE_DIR) / "configs/sim" / name);
     EXPECT_TRUE(cfg) << name << ": " << cfg.status().message();
   }
