@@ -119,7 +119,11 @@ void fieldRrtStar(benchmark::State& state, const char* profile) {
   runPlanner(state, "field_rrt_star", p);
 }
 
-void rrtStar(benchmark::State& state) { runPlanner(state, "rrt_star", {}); }
+void rrtStar(benchmark::State& state, const char* profile) {
+  YAML::Node p;
+  p["profile"] = profile;
+  runPlanner(state, "rrt_star", p);
+}
 
 void ceresSmoothed(benchmark::State& state, const char* base) {
   YAML::Node p;
@@ -151,7 +155,15 @@ BENCHMARK_CAPTURE(fieldRrtStar, paper_campus, "paper_campus")
 BENCHMARK_CAPTURE(fieldRrtStar, authors_code, "authors_code")
     ->Name("field_rrt_star/authors_code/400x400")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(rrtStar)->Name("rrt_star/400x400")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(fieldRrtStar, authors_exact, "authors_exact")
+    ->Name("field_rrt_star/authors_exact/400x400")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(rrtStar, authors_exact, "authors_exact")
+    ->Name("rrt_star/authors_exact/400x400")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(rrtStar, ompl, "ompl")
+    ->Name("rrt_star/ompl/400x400")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ceresSmoothed, Bez, "Bez")
     ->Name("ceres_smoothed/Bez/400x400")
     ->Unit(benchmark::kMillisecond);

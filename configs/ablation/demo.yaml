@@ -22,9 +22,9 @@ fields:
   FS-IOr: {plugin: masked, source: IOr}   # IOr with length 0 outside the observed free space
   DOr: {plugin: deep}                     # the learned field, shipped model (no training here)
 planners:
-  RRT: {plugin: field_rrt_star, profile: authors_code}   # the authors' step and neighbour radius
+  RRT: {plugin: field_rrt_star, profile: authors_exact}  # the authors' Field-RRT* to the letter
   Bez: {plugin: field_bezier}
-  Mo:  {plugin: rrt_star}                 # the Modular baseline: shortest path on free space
+  Mo:  {plugin: rrt_star}                 # the authors' Modular: shortest path on free space
   Smooth: {plugin: ceres_smoothed, base: Bez}
 ablation:
   - [none, Mo]

@@ -23,6 +23,6 @@ fields:
   Ne:  {plugin: nearest}
   IOr: {plugin: initial}
 planners:
-  RRT: {plugin: field_rrt_star, profile: authors_code}   # the authors' step 1.98 m, neighbours 3.97 m, 2x downsampled tree
+  RRT: {plugin: field_rrt_star, profile: authors_exact}  # the authors' planner to the letter (docs/fidelity.md)
   Bez: {plugin: field_bezier}
 ablation: all

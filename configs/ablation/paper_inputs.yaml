@@ -23,7 +23,7 @@ fields:
   NoDistance: {plugin: deep, model: ../../models/ablation/inputs_no_distance.pt}
   NoInit:     {plugin: deep, model: ../../models/ablation/inputs_no_initial.pt}
 planners:
-  RRT: {plugin: field_rrt_star, profile: authors_code}
+  RRT: {plugin: field_rrt_star, profile: authors_exact}
   Bez: {plugin: field_bezier}
 ablation:
   - [Full, RRT]

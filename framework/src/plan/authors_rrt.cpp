@@ -230,7 +230,7 @@ class DiscSampler {
         cols_(g.cols),
         centre_(centre),
         radius_(radius),
-        rng_(seed) {}
+        glibc_(params.srand_seed), rng_(seed) {}
 
   // nullopt when the rejection loop finds no point (the disc lies outside the grid).
   std::optional<Rc> operator()() {
@@ -253,7 +253,7 @@ class DiscSampler {
   int rows_, cols_;
   Rc centre_;
   double radius_;
-  GlibcRand glibc_{0};
+  GlibcRand glibc_;
   std::mt19937_64 rng_;
 };
 

@@ -60,6 +60,7 @@ class FieldRrtStarPlanner : public orfield::plugin::Planner {
     auto sampler = orfield::plan::parseAuthorsSampler(p["exact_sampler"].as<std::string>());
     if (!sampler) return sampler.status().withContext(where + ".exact_sampler");
     e.sampler = *sampler;
+    e.srand_seed = static_cast<std::uint32_t>(p["exact_srand_seed"].as<int>());
     auto cells = orfield::plan::parseAuthorsEdgeCells(p["exact_edge_cells"].as<std::string>());
     if (!cells) return cells.status().withContext(where + ".exact_edge_cells");
     e.edge_cells = *cells;

@@ -70,6 +70,14 @@ parameters:
       authors_exact only. glibc_srand0 replays std::srand(0) on [0,1]^2 with rejection to the disc
       (the same sequence every frame, as the authors); seeded draws from the experiment and frame
       seed, as the own tree.
+  exact_srand_seed:
+    type: int
+    default: 0
+    min: 0
+    max: 2147483647
+    description: >-
+      authors_exact with exact_sampler glibc_srand0 only. The std::srand argument (the authors' 0;
+      glibc treats 0 as 1): another fixed sequence, the same for every frame.
   exact_same_cell_bonus:
     type: bool
     default: true

@@ -88,6 +88,136 @@ PlanStatus toPlanStatus(ob::PlannerStatus s) {
   }
 }
 
+// The local target: the route window's last point, pulled back along its bearing to
+// max_target_distance_m. Errors (no route, non-finite start or target) fill debug.status.
+Status localTarget(const orfield::plugin::PlanRequest& request, const Params& params,
+                   orfield::plugin::PlanDebug* debug, Eigen::Vector2d* target) {
+  const orfield::core::Pose2& s = request.start;
+  if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) {
+    debug->status = PlanStatus::kInvalidStart;
+    return orfield::core::invalidArgument("start pose is not finite");
+  }
+  const orfield::core::Observation* obs = request.observation;
+  if (obs == nullptr || obs->route_window.empty()) {
+    debug->status = PlanStatus::kInvalidInput;
+    return orfield::core::invalidArgument(
+        "rrt_star needs an observation with a route_window (its last point is the local target)");
+  }
+  *target = obs->route_window.points.back();
+  if (!target->allFinite()) {
+    debug->status = PlanStatus::kInvalidInput;
+    return orfield::core::invalidArgument("the route window's last point is not finite");
+  }
+  const Eigen::Vector2d start = s.translation();
+  if ((*target - start).norm() > params.max_target_distance_m) {
+    *target = start + (*target - start).normalized() * params.max_target_distance_m;
+  }
+  return Status::ok();
+}
+
+// The plane bounded by the free space's grid, else the field's grid, else a square around the
+// start, with a sampler seeded for this request.
+std::shared_ptr<ob::RealVectorStateSpace> makeSpace(const orfield::plugin::PlanRequest& request,
+                                                    const orfield::core::Grid<std::uint8_t>* free,
+                                                    const Params& params, std::uint32_t seed) {
+  const orfield::core::GridGeometry* g = free ? &free->geometry()
+                                         : (request.field && !request.field->empty())
+                                             ? &request.field->geometry()
+                                             : nullptr;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  if (g != nullptr) {
+    bounds.setLow(0, g->front_m - g->rows * g->resolution_m);
+    bounds.setHigh(0, g->front_m);
+    bounds.setLow(1, g->left_m - g->cols * g->resolution_m);
+    bounds.setHigh(1, g->left_m);
+  } else {
+    const Eigen::Vector2d start = request.start.translation();
+    const double r = params.max_target_distance_m + params.range_m;
+    bounds.setLow(0, start.x() - r), bounds.setHigh(0, start.x() + r);
+    bounds.setLow(1, start.y() - r), bounds.setHigh(1, start.y() + r);
+  }
+  space->setBounds(bounds);
+  space->setStateSamplerAllocator([seed](const ob::StateSpace* sp) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSampler>(sp, seed);
+  });
+  return space;
+}
+
+// A state is valid on a drivable cell of the free space (every state without one), checked at
+// the free space's cell size along motions.
+void setValidity(const ob::SpaceInformationPtr& si, const orfield::core::Grid<std::uint8_t>* free,
+                 double max_extent) {
+  si->setStateValidityChecker([free](const ob::State* state) {
+    if (free == nullptr) return true;
+    const auto* v = state->as<ob::RealVectorStateSpace::StateType>();
+    const orfield::core::CellIndex c = free->geometry().cellOf({v->values[0], v->values[1]});
+    return free->contains(c) && free->at(c) != 0;
+  });
+  const double cell = free ? free->geometry().resolution_m : 0.16;
+  si->setStateValidityCheckingResolution(cell / max_extent);
+  si->setup();
+}
+
+std::shared_ptr<SeededRrtStar> makePlanner(const ob::SpaceInformationPtr& si,
+                                           const ob::ProblemDefinitionPtr& pdef,
+                                           const Params& params, std::uint32_t seed) {
+  auto planner = std::make_shared<SeededRrtStar>(si, seed);
+  planner->setRange(params.range_m);
+  planner->setGoalBias(params.goal_bias);
+  planner->setRewireFactor(params.rewire_factor);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  return planner;
+}
+
+// Stops at the time left or at `iterations`, whichever comes first.
+ob::PlannerTerminationCondition terminationCondition(const SeededRrtStar& planner, double left_s,
+                                                     int iterations) {
+  const SeededRrtStar* raw = &planner;
+  return ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(left_s),
+                                           ob::PlannerTerminationCondition([raw, iterations] {
+                                             return static_cast<int>(raw->numIterations()) >=
+                                                    iterations;
+                                           }));
+}
+
+// The solution's states as the result path, and a note on the outcome.
+void collectPath(ob::PlannerStatus status, const ob::ProblemDefinition& pdef, int iterations,
+                 const Eigen::Vector2d& target, orfield::plugin::PlanResult* result) {
+  auto& debug = result->debug;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION &&
+      status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    debug.note = std::string("OMPL: ") + status.asString();
+    return;
+  }
+  auto* path = pdef.getSolutionPath()->as<og::PathGeometric>();
+  for (const ob::State* st : path->getStates()) {
+    const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
+    result->path.points.emplace_back(v->values[0], v->values[1]);
+  }
+  if (debug.iterations < iterations) debug.note = "time budget ran out; ";
+  debug.note += "target (" + std::to_string(target.x()) + ", " + std::to_string(target.y()) +
+                "), length " + std::to_string(result->path.lengthM()) + " m";
+}
+
+// The tree's edges, for pictures.
+void collectTree(const og::RRTstar& planner, const ob::SpaceInformationPtr& si,
+                 orfield::plugin::PlanDebug* debug) {
+  ob::PlannerData data(si);
+  planner.getPlannerData(data);
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    std::vector<unsigned> edges;
+    data.getEdges(i, edges);
+    const auto* a = data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>();
+    for (unsigned j : edges) {
+      const auto* b = data.getVertex(j).getState()->as<ob::RealVectorStateSpace::StateType>();
+      debug->tree.push_back(orfield::core::Path{{Eigen::Vector2d(a->values[0], a->values[1]),
+                                                 Eigen::Vector2d(b->values[0], b->values[1])}});
+    }
+  }
+}
+
 class RrtStarPlanner : public orfield::plugin::Planner {
  public:
   Status configure(const orfield::plugin::PluginContext& context) override {
@@ -114,6 +244,8 @@ class RrtStarPlanner : public orfield::plugin::Planner {
   }
 
  private:
+  // OMPL's RRT*, shortest path from the start to the local target (its stages are the functions
+  // above).
   Status planOmpl(const orfield::plugin::PlanRequest& request,
                   orfield::plugin::PlanResult* result) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -125,119 +257,38 @@ class RrtStarPlanner : public orfield::plugin::Planner {
     result->path.points.clear();
     result->debug = {};
     auto& debug = result->debug;
-    const orfield::core::Pose2& s = request.start;
-    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) {
-      debug.status = PlanStatus::kInvalidStart;
-      return orfield::core::invalidArgument("start pose is not finite");
-    }
+    Eigen::Vector2d target;
+    if (Status st = localTarget(request, params_, &debug, &target); !st.isOk()) return st;
     const orfield::core::Observation* obs = request.observation;
-    if (obs == nullptr || obs->route_window.empty()) {
-      debug.status = PlanStatus::kInvalidInput;
-      return orfield::core::invalidArgument(
-          "rrt_star needs an observation with a route_window (its last point is the local target)");
-    }
-    Eigen::Vector2d target = obs->route_window.points.back();
-    if (!target.allFinite()) {
-      debug.status = PlanStatus::kInvalidInput;
-      return orfield::core::invalidArgument("the route window's last point is not finite");
-    }
-    const Eigen::Vector2d start = s.translation();
-    if ((target - start).norm() > params_.max_target_distance_m) {
-      target = start + (target - start).normalized() * params_.max_target_distance_m;
-    }
-
-    // Bounds: the free-space grid, else the field's grid, else a square around start and target.
     const orfield::core::Grid<std::uint8_t>* free =
         obs->free_space && !obs->free_space->empty() ? &*obs->free_space : nullptr;
-    const orfield::core::GridGeometry* g = free ? &free->geometry()
-                                           : (request.field && !request.field->empty())
-                                               ? &request.field->geometry()
-                                               : nullptr;
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    ob::RealVectorBounds bounds(2);
-    if (g != nullptr) {
-      bounds.setLow(0, g->front_m - g->rows * g->resolution_m);
-      bounds.setHigh(0, g->front_m);
-      bounds.setLow(1, g->left_m - g->cols * g->resolution_m);
-      bounds.setHigh(1, g->left_m);
-    } else {
-      const double r = params_.max_target_distance_m + params_.range_m;
-      bounds.setLow(0, start.x() - r), bounds.setHigh(0, start.x() + r);
-      bounds.setLow(1, start.y() - r), bounds.setHigh(1, start.y() + r);
-    }
-    space->setBounds(bounds);
     const std::uint32_t seed = static_cast<std::uint32_t>(request.seed ^ (seed_ << 1)) | 1u;
-    space->setStateSamplerAllocator([seed](const ob::StateSpace* sp) -> ob::StateSamplerPtr {
-      return std::make_shared<SeededSampler>(sp, seed);
-    });
+    auto space = makeSpace(request, free, params_, seed);
     // SimpleSetup makes the SpaceInformation inside libompl: OMPL's static SelfConfig registry
     // keeps a weak reference to it until process exit, after this plugin may be unloaded, so its
     // shared_ptr control block must not live in this library.
     og::SimpleSetup setup(space);
     const ob::SpaceInformationPtr si = setup.getSpaceInformation();
-    si->setStateValidityChecker([free](const ob::State* state) {
-      if (free == nullptr) return true;
-      const auto* v = state->as<ob::RealVectorStateSpace::StateType>();
-      const orfield::core::CellIndex c = free->geometry().cellOf({v->values[0], v->values[1]});
-      return free->contains(c) && free->at(c) != 0;
-    });
-    const double cell = free ? free->geometry().resolution_m : 0.16;
-    si->setStateValidityCheckingResolution(cell / space->getMaximumExtent());
-    si->setup();
-
-    ob::ScopedState<ob::RealVectorStateSpace> start_state(space), goal_state(space);
-    start_state[0] = start.x(), start_state[1] = start.y();
-    goal_state[0] = target.x(), goal_state[1] = target.y();
+    setValidity(si, free, space->getMaximumExtent());
     const ob::ProblemDefinitionPtr pdef = setup.getProblemDefinition();
+    ob::ScopedState<ob::RealVectorStateSpace> start_state(space), goal_state(space);
+    start_state[0] = request.start.x, start_state[1] = request.start.y;
+    goal_state[0] = target.x(), goal_state[1] = target.y();
     pdef->setStartAndGoalStates(start_state, goal_state, params_.goal_tolerance_m);
     pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
-    auto planner = std::make_shared<SeededRrtStar>(si, seed);
-    planner->setRange(params_.range_m);
-    planner->setGoalBias(params_.goal_bias);
-    planner->setRewireFactor(params_.rewire_factor);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
+    auto planner = makePlanner(si, pdef, params_, seed);
     const double left_s = std::max(0.0, request.time_budget_ms - elapsed_ms()) / 1000.0;
-    const int max_iterations = params_.iterations;
-    const SeededRrtStar* raw = planner.get();
-    const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
-        ob::timedPlannerTerminationCondition(left_s),
-        ob::PlannerTerminationCondition([raw, max_iterations] {
-          return static_cast<int>(raw->numIterations()) >= max_iterations;
-        }));
-    const ob::PlannerStatus status = planner->solve(ptc);
+    const ob::PlannerStatus status =
+        planner->solve(terminationCondition(*planner, left_s, params_.iterations));
     debug.iterations = static_cast<int>(planner->numIterations());
     debug.status = toPlanStatus(status);
-    if (status == ob::PlannerStatus::EXACT_SOLUTION ||
-        status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-      auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-      for (const ob::State* st : path->getStates()) {
-        const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
-        result->path.points.emplace_back(v->values[0], v->values[1]);
-      }
-      if (debug.iterations < max_iterations) debug.note = "time budget ran out; ";
-      debug.note += "target (" + std::to_string(target.x()) + ", " + std::to_string(target.y()) +
-                    "), length " + std::to_string(result->path.lengthM()) + " m";
-    } else {
-      debug.note = std::string("OMPL: ") + status.asString();
-    }
+    collectPath(status, *pdef, params_.iterations, target, result);
     if (request.field != nullptr && orfield::plan::validatePlanningField(request.field).isOk() &&
         !result->path.empty()) {
       debug.energy = orfield::plan::FieldEnergy(*request.field).path(result->path);
     }
-    ob::PlannerData data(si);
-    planner->getPlannerData(data);
-    for (unsigned i = 0; i < data.numVertices(); ++i) {
-      std::vector<unsigned> edges;
-      data.getEdges(i, edges);
-      const auto* a = data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>();
-      for (unsigned j : edges) {
-        const auto* b = data.getVertex(j).getState()->as<ob::RealVectorStateSpace::StateType>();
-        debug.tree.push_back(orfield::core::Path{{Eigen::Vector2d(a->values[0], a->values[1]),
-                                                  Eigen::Vector2d(b->values[0], b->values[1])}});
-      }
-    }
+    collectTree(*planner, si, &debug);
     debug.time_ms = elapsed_ms();
     if (status == ob::PlannerStatus::INVALID_START) {
       return orfield::core::failedPrecondition("rrt_star: the start cell is not drivable");

@@ -7,6 +7,7 @@
 // setting at a time can be turned back to the own-tree planner's choice.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -43,6 +44,7 @@ struct ORFIELD_API AuthorsRrtParams {
   double neighbour_share = 0.1;  // neighbour radius as a share of the diameter (12.4 cells)
   bool downsample = true;        // search on 2 x 2 block means (ScaleRRT)
   Sampler sampler = Sampler::kGlibcSrand0;
+  std::uint32_t srand_seed = 0;  // kGlibcSrand0: the std::srand argument (theirs: 0)
   bool same_cell_bonus = true;  // nearest: a node in the sample's cell wins (-1 bonus)
   EdgeCells edge_cells = EdgeCells::kBresenham;
   bool targets_join_tree = true;  // pseudo targets become nodes (choose parent + rewire)
