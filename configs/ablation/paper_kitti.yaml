@@ -30,11 +30,13 @@ fields:
   DOr:   {plugin: deep}                  # the shipped model (models/deeporfield.pt)
   FS-DOr: {plugin: masked, source: DOr}  # DOr. with length 0 outside the observed free space
 planners:
-  Mo:  {plugin: rrt_star}
-  RRT: {plugin: field_rrt_star, profile: authors_code}
+  Mo:  {plugin: rrt_star}                          # the authors' Modular (profile authors_exact)
+  Mo-OMPL: {plugin: rrt_star, profile: ompl}       # OMPL's RRT* to the same point
+  RRT: {plugin: field_rrt_star, profile: authors_exact}  # the authors' Field-RRT* (docs/fidelity.md)
   Bez: {plugin: field_bezier}
 ablation:
   - [none, Mo]
+  - [none, Mo-OMPL]
   - [Di, RRT]
   - [Di.', RRT]
   - [Gr, RRT]
