@@ -1,4 +1,5 @@
-# The shipped DeepOrField model (models/deeporfield.pt): the CPU-lean SalsaNext (16 channels on an
+# The first 8000 iterations of the shipped DeepOrField model (models/deeporfield.pt, continued to
+# 14000 by deeporfield_long.yaml): the CPU-lean SalsaNext (16 channels on an
 # 8x coarser internal grid, 74 k parameters) with all three inputs, trained on eight simulated
 # towns of seeds no ablation config uses (both styles, HDL-64E and Livox Mid-360), validated on a
 # ninth. `orfield train configs/train/deeporfield.yaml --out runs/train_deeporfield`
