@@ -6,6 +6,8 @@ add_test(NAME cli.plugins_info_prints_schema_and_defaults
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" plugins_info "${_cli}")
 add_test(NAME cli.config_validate_rejects_misspelled_key_with_its_path
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" validate_misspelled "${_cli}")
+add_test(NAME cli.config_validate_rejects_a_repeated_key_naming_both_lines
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" validate_duplicate_key "${_cli}")
 add_test(NAME cli.shipped_configs_validate
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" shipped_configs "${_cli}")
 add_test(NAME cli.run_writes_a_run_folder
@@ -22,6 +24,7 @@ add_test(NAME build.no_march_native_in_compile_commands
 set_tests_properties(
   cli.plugins_list_shows_template_with_library_path cli.plugins_info_prints_schema_and_defaults
   cli.config_validate_rejects_misspelled_key_with_its_path cli.shipped_configs_validate
+  cli.config_validate_rejects_a_repeated_key_naming_both_lines
   cli.run_writes_a_run_folder cli.help_shows_worked_examples build.no_march_native_in_compile_commands
   cli.ablate_writes_results_and_resumes cli.ablate_rejects_bad_input_with_clear_errors
   PROPERTIES WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

@@ -34,6 +34,11 @@ case "$case_name" in
     out=$("$cli" config validate "$tmp/broken.yaml" 2>&1) && fail "broken YAML must exit non-zero"
     expect "$out" "malformed YAML"
     ;;
+  validate_duplicate_key)
+    printf 'planners:\n  Bez: {plugin: field_bezier}\n  Bez: {plugin: template}\n' > "$tmp/dup.yaml"
+    out=$("$cli" config validate "$tmp/dup.yaml" 2>&1) && fail "a repeated id must exit non-zero"
+    expect "$out" "$tmp/dup.yaml:3: duplicate key 'Bez' (first at line 2)"
+    ;;
   shipped_configs)
     # Experiment configs; configs/train/*.yaml are training configs (learn_test TrainConfig.ShippedConfigsLoad).
     n=0

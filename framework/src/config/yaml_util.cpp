@@ -10,9 +10,38 @@ namespace orfield::config {
 using core::Expected;
 using core::Status;
 
+namespace {
+
+// yaml-cpp keeps both entries of a repeated key (lookups find the first, emitters write both), so
+// a repeated id would run one definition and record another: refuse it, naming both lines.
+Status checkNoDuplicateKeys(const YAML::Node& node, const std::string& origin) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) ORFIELD_RETURN_IF_ERROR(checkNoDuplicateKeys(item, origin));
+  }
+  if (!node.IsMap()) return Status::ok();
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar()) {
+      const std::string key = kv.first.Scalar();
+      for (const auto& [k, mark] : seen) {
+        if (k != key) continue;
+        return core::parseError(origin + ":" + std::to_string(kv.first.Mark().line + 1) +
+                                ": duplicate key '" + key + "' (first at line " +
+                                std::to_string(mark.line + 1) + ")");
+      }
+      seen.emplace_back(key, kv.first.Mark());
+    }
+    ORFIELD_RETURN_IF_ERROR(checkNoDuplicateKeys(kv.second, origin));
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
 Expected<YAML::Node> loadYamlString(const std::string& text, const std::string& origin) {
   try {
     YAML::Node node = YAML::Load(text);
+    ORFIELD_RETURN_IF_ERROR(checkNoDuplicateKeys(node, origin));
     return node;
   } catch (const YAML::Exception& e) {
     std::string where = origin;

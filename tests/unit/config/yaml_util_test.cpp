@@ -15,6 +15,23 @@ TEST(YamlUtil, MalformedYamlNamesFileLineAndColumn) {
       << node.status().message();
 }
 
+TEST(YamlUtil, ARepeatedKeyIsAnErrorNamingBothLines) {
+  const std::string text =
+      "planners:\n"
+      "  Bez: {plugin: field_bezier}\n"
+      "  RRT: {plugin: field_rrt_star}\n"
+      "  Bez: {plugin: ceres_smoothed}\n";
+  auto node = loadYamlString(text, "exp.yaml");
+  ASSERT_FALSE(node.hasValue());
+  EXPECT_EQ(node.status().code(), core::StatusCode::kParseError);
+  EXPECT_NE(node.status().message().find("exp.yaml:4: duplicate key 'Bez' (first at line 2)"),
+            std::string::npos)
+      << node.status().message();
+  // Nested in a list of maps, and the same key in two different maps is fine.
+  EXPECT_FALSE(loadYamlString("towns:\n  - {seed: 1, seed: 2}\n", "t.yaml").hasValue());
+  EXPECT_TRUE(loadYamlString("a: {x: 1}\nb: {x: 2}\n", "ok.yaml").hasValue());
+}
+
 TEST(YamlUtil, MissingAndEmptyFilesAreClearErrors) {
   auto missing = loadYamlFile("/nonexistent/experiment.yaml");
   EXPECT_EQ(missing.status().code(), core::StatusCode::kNotFound);

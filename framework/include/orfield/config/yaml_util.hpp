@@ -12,9 +12,10 @@
 
 namespace orfield::config {
 
-// Parses a YAML file; errors name the file, line and column (1-based).
+// Parses a YAML file; errors name the file, line and column (1-based), as loadYamlString.
 ORFIELD_API core::Expected<YAML::Node> loadYamlFile(const std::filesystem::path& file);
-// Parses YAML text; `origin` stands in for the file name in errors.
+// Parses YAML text; `origin` stands in for the file name in errors. A key repeated in one mapping
+// is an error naming both lines (yaml-cpp would keep both and find the first).
 ORFIELD_API core::Expected<YAML::Node> loadYamlString(const std::string& text,
                                                       const std::string& origin);
 
