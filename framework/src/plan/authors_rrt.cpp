@@ -49,36 +49,38 @@ core::CellIndex cellOfRc(const Rc& p) {
   return {static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y()))};
 }
 
-// The grid the tree grows in: the (block-mean) field and free space, when present.
+// The grid the tree grows in: the request's field and free space, or their 2 x 2 block means.
 struct SearchGrid {
+  SearchGrid() = default;
+  SearchGrid(const SearchGrid&) = delete;  // `field` and `free` may point into it
+  SearchGrid& operator=(const SearchGrid&) = delete;
+
   core::GridGeometry geometry;
-  std::optional<core::OrField> field;
-  std::optional<core::Grid<std::uint8_t>> free;  // drivable cells (kFreeSpace only)
+  const core::OrField* field = nullptr;            // null without a field
+  const core::Grid<std::uint8_t>* free = nullptr;  // drivable cells (kFreeSpace only)
+  std::optional<core::OrField> coarse_field;       // what `field` points at when downsampled
+  std::optional<core::Grid<std::uint8_t>> coarse_free;
   std::string note;
 };
 
-SearchGrid prepareGrid(const plugin::PlanRequest& request, const AuthorsRrtParams& params) {
-  SearchGrid grid;
-  const core::Grid<std::uint8_t>* free = nullptr;
+// Fills `grid` in place (its pointers may point into it).
+void prepareGrid(const plugin::PlanRequest& request, const AuthorsRrtParams& params,
+                 SearchGrid* grid) {
+  grid->field = request.field;
   if (params.area == AuthorsRrtParams::Area::kFreeSpace) {
     const core::Observation* obs = request.observation;
     if (obs != nullptr && obs->free_space &&
         (request.field == nullptr || obs->free_space->geometry() == request.field->geometry())) {
-      free = &*obs->free_space;
+      grid->free = &*obs->free_space;
     } else {
-      grid.note = "no free space matching the grid: searched everywhere; ";
+      grid->note = "no free space matching the grid: searched everywhere; ";
     }
   }
-  grid.geometry = request.field ? request.field->geometry() : request.observation->geometry;
-  const bool coarse = params.downsample && grid.geometry.rows >= 2 && grid.geometry.cols >= 2;
-  if (request.field) grid.field = coarse ? downsampleField2(*request.field) : *request.field;
-  if (free) grid.free = coarse ? downsampleFreeSpace2(*free) : *free;
-  if (coarse) {
-    grid.geometry.rows /= 2;
-    grid.geometry.cols /= 2;
-    grid.geometry.resolution_m *= 2.0;
-  }
-  return grid;
+  grid->geometry = request.field ? request.field->geometry() : request.observation->geometry;
+  if (!params.downsample || grid->geometry.rows < 2 || grid->geometry.cols < 2) return;
+  grid->geometry = halvedGeometry(grid->geometry);
+  if (grid->field) grid->field = &grid->coarse_field.emplace(downsampleField2(*grid->field));
+  if (grid->free) grid->free = &grid->coarse_free.emplace(downsampleFreeSpace2(*grid->free));
 }
 
 // Objective of one edge, or kInf when it is degenerate, leaves the allowed area or the root cone.
@@ -120,6 +122,7 @@ class EdgeCost {
 
 struct Node {
   Rc p;
+  core::CellIndex cell;  // cellOfRc(p)
   int parent = -1;
   double value = 0.0;  // accumulated objective from the root
   std::vector<int> children;
@@ -133,7 +136,7 @@ class AuthorsTree {
         params_(params),
         heading_rc_(heading_rc),
         cos_cone_(std::cos(params.root_cone_deg * M_PI / 180.0)) {
-    nodes_.push_back({root, -1, 0.0, {}});
+    nodes_.push_back({root, cellOfRc(root), -1, 0.0, {}});
   }
 
   int size() const { return static_cast<int>(nodes_.size()); }
@@ -146,7 +149,7 @@ class AuthorsTree {
     double best_d = kInf;
     for (int i = 0; i < size(); ++i) {
       double d = (nodes_[i].p - q).norm();
-      if (params_.same_cell_bonus && cellOfRc(nodes_[i].p) == qc) d -= 1e9;
+      if (params_.same_cell_bonus && nodes_[i].cell == qc) d -= 1e9;
       if (d < best_d) best_d = d, best = i;
     }
     return best;
@@ -183,7 +186,7 @@ class AuthorsTree {
   }
 
   int add(const Rc& q, int parent, double value) {
-    nodes_.push_back({q, parent, value, {}});
+    nodes_.push_back({q, cellOfRc(q), parent, value, {}});
     nodes_[parent].children.push_back(size() - 1);
     return size() - 1;
   }
@@ -230,12 +233,14 @@ class DiscSampler {
         cols_(g.cols),
         centre_(centre),
         radius_(radius),
-        glibc_(params.srand_seed), rng_(seed) {}
+        glibc_(params.srand_seed),
+        rng_(seed) {}
 
   // nullopt when the rejection loop finds no point (the disc lies outside the grid).
   std::optional<Rc> operator()() {
     if (params_.sampler == AuthorsRrtParams::Sampler::kSeeded) {
-      const double r = radius_ * std::sqrt(uniform01()), phi = 2.0 * M_PI * uniform01();
+      const double r = radius_ * std::sqrt(detail::uniform01(rng_));
+      const double phi = 2.0 * M_PI * detail::uniform01(rng_);
       return centre_ + r * Rc(std::cos(phi), std::sin(phi));
     }
     for (int tries = 0; tries < 100000; ++tries) {
@@ -247,8 +252,6 @@ class DiscSampler {
   }
 
  private:
-  double uniform01() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
-
   const AuthorsRrtParams& params_;
   int rows_, cols_;
   Rc centre_;
@@ -350,7 +353,7 @@ End selectEnd(const AuthorsTree& tree, const core::GridGeometry& g,
   for (const core::CellIndex& c : ring)
     on_ring[static_cast<std::size_t>(c.row) * g.cols + c.col] = 1;
   for (int i = 1; i < tree.size(); ++i) {
-    const core::CellIndex c = cellOfRc(tree.node(i).p);
+    const core::CellIndex c = tree.node(i).cell;
     if (tree.node(i).value < best.value && g.contains(c) &&
         on_ring[static_cast<std::size_t>(c.row) * g.cols + c.col] != 0) {
       best = {i, std::nullopt, tree.node(i).value};
@@ -373,15 +376,10 @@ core::Status AuthorsRrtParams::validate() const {
     return core::invalidArgument("iterations = " + std::to_string(iterations) +
                                  " must be in [0, 1000000]");
   }
-  auto range = [](const char* name, double v, double lo, double hi) {
-    if (v >= lo && v <= hi) return core::Status::ok();
-    return core::invalidArgument(std::string(name) + " = " + std::to_string(v) + " must be in [" +
-                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  };
-  ORFIELD_RETURN_IF_ERROR(range("radius_m", radius_m, 0.5, 1000.0));
-  ORFIELD_RETURN_IF_ERROR(range("step_share", step_share, 1e-4, 1.0));
-  ORFIELD_RETURN_IF_ERROR(range("neighbour_share", neighbour_share, 1e-4, 1.0));
-  return range("root_cone_deg", root_cone_deg, 1.0, 180.0);
+  ORFIELD_RETURN_IF_ERROR(detail::checkRange("radius_m", radius_m, 0.5, 1000.0));
+  ORFIELD_RETURN_IF_ERROR(detail::checkRange("step_share", step_share, 1e-4, 1.0));
+  ORFIELD_RETURN_IF_ERROR(detail::checkRange("neighbour_share", neighbour_share, 1e-4, 1.0));
+  return detail::checkRange("root_cone_deg", root_cone_deg, 1.0, 180.0);
 }
 
 core::Expected<AuthorsRrtParams::Sampler> parseAuthorsSampler(std::string_view name) {
@@ -427,7 +425,8 @@ core::Status planAuthorsRrt(const plugin::PlanRequest& given, const AuthorsRrtPa
     debug.status = plugin::PlanStatus::kInvalidInput;
     return core::invalidArgument("goal nearest_route_end needs the observation's route window");
   }
-  const SearchGrid grid = prepareGrid(request, params);
+  SearchGrid grid;
+  prepareGrid(request, params, &grid);
   if (const core::Status st = grid.geometry.validate(); !st.isOk() || grid.geometry.rows < 1) {
     debug.status = plugin::PlanStatus::kInvalidInput;
     return core::invalidArgument("authors' RRT* has no grid to search: " +

@@ -40,12 +40,16 @@ core::Expected<core::OrField> uniformFilter(const core::OrField& field, int size
   return out;
 }
 
+core::GridGeometry halvedGeometry(const core::GridGeometry& geometry) {
+  core::GridGeometry h = geometry;
+  h.rows = geometry.rows / 2;
+  h.cols = geometry.cols / 2;
+  h.resolution_m = 2.0 * geometry.resolution_m;
+  return h;
+}
+
 core::OrField downsampleField2(const core::OrField& field) {
-  const core::GridGeometry& g = field.geometry();
-  core::GridGeometry h = g;
-  h.rows = g.rows / 2;
-  h.cols = g.cols / 2;
-  h.resolution_m = 2.0 * g.resolution_m;
+  const core::GridGeometry h = halvedGeometry(field.geometry());
   core::OrField out(h);
   for (int r = 0; r < h.rows; ++r) {
     for (int c = 0; c < h.cols; ++c) {
@@ -57,10 +61,7 @@ core::OrField downsampleField2(const core::OrField& field) {
 }
 
 core::Grid<std::uint8_t> downsampleFreeSpace2(const core::Grid<std::uint8_t>& free) {
-  core::GridGeometry h = free.geometry();
-  h.rows /= 2;
-  h.cols /= 2;
-  h.resolution_m *= 2.0;
+  const core::GridGeometry h = halvedGeometry(free.geometry());
   core::Grid<std::uint8_t> out(h, 0);
   for (int r = 0; r < h.rows; ++r) {
     for (int c = 0; c < h.cols; ++c) {

@@ -128,8 +128,6 @@ class Tree {
   std::vector<int> stack_;
 };
 
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
 struct Search {
   const FieldEnergy& energy;
   Tree& tree;
@@ -175,20 +173,16 @@ struct Search {
 }  // namespace
 
 core::Status FieldRrtStarParams::validate() const {
-  auto range = [](const char* name, double v, double lo, double hi) {
-    if (v >= lo && v <= hi) return core::Status::ok();
-    return core::invalidArgument(std::string(name) + " = " + std::to_string(v) + " must be in [" +
-                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  };
   if (iterations < 0 || iterations > 1000000) {
     return core::invalidArgument("iterations = " + std::to_string(iterations) +
                                  " must be in [0, 1000000]");
   }
-  ORFIELD_RETURN_IF_ERROR(range("radius_m", radius_m, 0.1, 1000.0));
-  ORFIELD_RETURN_IF_ERROR(range("step_m", step_m, 0.01, 100.0));
-  ORFIELD_RETURN_IF_ERROR(range("neighbour_radius_m", neighbour_radius_m, 0.01, 100.0));
-  ORFIELD_RETURN_IF_ERROR(range("root_cone_deg", root_cone_deg, 1.0, 180.0));
-  ORFIELD_RETURN_IF_ERROR(range("target_phase_share", target_phase_share, 0.0, 0.9));
+  ORFIELD_RETURN_IF_ERROR(detail::checkRange("radius_m", radius_m, 0.1, 1000.0));
+  ORFIELD_RETURN_IF_ERROR(detail::checkRange("step_m", step_m, 0.01, 100.0));
+  ORFIELD_RETURN_IF_ERROR(
+      detail::checkRange("neighbour_radius_m", neighbour_radius_m, 0.01, 100.0));
+  ORFIELD_RETURN_IF_ERROR(detail::checkRange("root_cone_deg", root_cone_deg, 1.0, 180.0));
+  ORFIELD_RETURN_IF_ERROR(detail::checkRange("target_phase_share", target_phase_share, 0.0, 0.9));
   return EnergyOptions{obstacle_weight, nullptr}.validate();
 }
 
@@ -251,8 +245,8 @@ core::Status planFieldRrtStar(const plugin::PlanRequest& request, const FieldRrt
       cut = true;
       break;
     }
-    const double rr = params.radius_m * std::sqrt(uniform01(rng));
-    const double phi = 2.0 * M_PI * uniform01(rng);
+    const double rr = params.radius_m * std::sqrt(detail::uniform01(rng));
+    const double phi = 2.0 * M_PI * detail::uniform01(rng);
     const Eigen::Vector2d sample = root + rr * Eigen::Vector2d(std::cos(phi), std::sin(phi));
     const int near = tree.nearest(sample);
     const Eigen::Vector2d from = tree.node(near).p;

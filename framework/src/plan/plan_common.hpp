@@ -3,12 +3,25 @@
 
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plugin/planner.hpp"
 
 namespace orfield::plan::detail {
+
+// Uniform in [0, 1) from the top 53 bits of a draw.
+inline double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+// OK when lo <= v <= hi (NaN fails), else an error naming the parameter and the range.
+inline core::Status checkRange(const char* name, double v, double lo, double hi) {
+  if (v >= lo && v <= hi) return core::Status::ok();
+  return core::invalidArgument(std::string(name) + " = " + std::to_string(v) + " must be in [" +
+                               std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
 
 class Stopwatch {
  public:

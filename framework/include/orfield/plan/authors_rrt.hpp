@@ -45,7 +45,7 @@ struct ORFIELD_API AuthorsRrtParams {
   bool downsample = true;        // search on 2 x 2 block means (ScaleRRT)
   Sampler sampler = Sampler::kGlibcSrand0;
   std::uint32_t srand_seed = 0;  // kGlibcSrand0: the std::srand argument (theirs: 0)
-  bool same_cell_bonus = true;  // nearest: a node in the sample's cell wins (-1 bonus)
+  bool same_cell_bonus = true;   // nearest: a node in the sample's cell wins (-1 bonus)
   EdgeCells edge_cells = EdgeCells::kBresenham;
   bool targets_join_tree = true;  // pseudo targets become nodes (choose parent + rewire)
   double root_cone_deg = 180.0;   // edges from the root within this of the heading (180 = any)

@@ -15,7 +15,9 @@ namespace orfield::plan {
 // Box mean over size x size cells (odd size >= 1), edges replicated. Lengths stay <= 1.
 ORFIELD_API core::Expected<core::OrField> uniformFilter(const core::OrField& field, int size);
 
-// 2 x 2 block means: rows/2 x cols/2 cells of twice the side, same metric extent.
+// The grid of 2 x 2 blocks: rows/2 x cols/2 cells of twice the side, same metric extent.
+ORFIELD_API core::GridGeometry halvedGeometry(const core::GridGeometry& geometry);
+// 2 x 2 block means on halvedGeometry().
 ORFIELD_API core::OrField downsampleField2(const core::OrField& field);
 // Block is drivable when more than half of its cells are.
 ORFIELD_API core::Grid<std::uint8_t> downsampleFreeSpace2(const core::Grid<std::uint8_t>& free);
