@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "orfield/pipeline/evaluation_settings.hpp"
+#include "orfield/pipeline/folder_lock.hpp"
 #include "orfield/pipeline/result_record.hpp"
 #include "orfield/pipeline/run_viz.hpp"
 #include "orfield/pipeline/summary.hpp"
@@ -14,6 +15,16 @@ namespace orfield::pipeline {
 core::Expected<MergeSummary> mergeRuns(const std::vector<fs::path>& dirs, const fs::path& out_dir,
                                        const std::shared_ptr<spdlog::logger>& logger) {
   if (dirs.empty()) return core::invalidArgument("merge: no run folders given");
+  // One writer: the merged folder is ours, and no shard is still being written.
+  auto lock = FolderLock::acquire(out_dir);
+  if (!lock) return lock.status().withContext("merge");
+  for (const fs::path& dir : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec) || fs::equivalent(dir, out_dir, ec)) continue;
+    auto shard_lock = FolderLock::acquire(dir);  // a read-only shard cannot be locked: fine
+    if (!shard_lock && shard_lock.status().code() == core::StatusCode::kFailedPrecondition)
+      return shard_lock.status().withContext("merge: a shard is still running");
+  }
   MergeSummary summary;
   std::optional<RunInfo> info;
   std::vector<ResultRecord> records;

@@ -7,12 +7,13 @@
 #include <optional>
 #include <sstream>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/picture.hpp"
-#include "orfield/pipeline/ablation.hpp"
-#include "orfield/pipeline/evaluation_settings.hpp"
-#include "orfield/pipeline/plugin_set.hpp"
+#include "orfield/pipeline/frame_stages.hpp"
+#include "orfield/pipeline/run_setup.hpp"
 #include "orfield/pipeline/run_viz.hpp"
 #include "orfield/plugin/planner.hpp"
 
@@ -78,54 +79,39 @@ InsideCount countInsideFreeSpace(const core::Path& path, const core::Grid<std::u
   return n;
 }
 
-core::Expected<std::vector<RobustnessMethodResult>> runRobustness(
-    const config::Experiment& experiment, plugin::PluginHost& host,
-    const RobustnessOptions& options, const std::shared_ptr<spdlog::logger>& logger) {
-  if (!(options.step_deg > 0.0 && options.step_deg <= 180.0)) {
-    return core::invalidArgument("--step-deg = " + fixed(options.step_deg, 3) +
-                                 ": must be in (0, 180]");
-  }
-  if (options.frame < 0) {
-    return core::invalidArgument("--frame = " + std::to_string(options.frame) + ": must be >= 0");
-  }
-  if (options.out_dir.empty()) return core::invalidArgument("robustness: no output folder");
-  auto settings = EvaluationSettings::fromYaml(experiment.evaluation);
-  if (!settings) return settings.status().withContext(experiment.file.string());
-  auto params_or = observe::ObserverParams::fromYaml(experiment.observation);
-  if (!params_or) return params_or.status().withContext(experiment.file.string());
-  observe::ObserverParams params = params_or.value();
-  if (params.free_space == observe::FreeSpaceSource::kNone) {
-    return core::failedPrecondition(
-        experiment.file.string() +
-        ": the robustness analysis counts planned points in free space, but "
-        "observation.free_space is none: set observation.free_space: labels (labelled scans) or "
-        "geometric");
-  }
-  if (params.route_alignment == observe::RouteAlignment::kDtw) {
-    params.route_alignment = observe::RouteAlignment::kCausal;
-    logger->info(
-        "robustness: observation.route_alignment dtw overridden to causal (each rotated route is "
-        "localised afresh)");
-  }
-  // A rotated route points away from the ego heading; the causal localiser's heading gate would
-  // reject it beyond 90 deg, so the analysis matches the nearest route point whatever its
-  // direction.
-  params.route.heading_gate_deg = 180.0;
+namespace {
 
-  auto pairs_or = selectPairs(experiment, options.only);
-  if (!pairs_or) return pairs_or.status();
-  const auto pairs = pairs_or.value();
-  auto plugins = PluginSet::create(experiment, host, pairs, logger);
-  if (!plugins) return plugins.status();
-  const std::vector<std::string> field_ids = usedFieldIds(pairs);
+// The observation settings of the analysis: it needs free space; each rotated route is localised
+// afresh (causal, any heading).
+RunSetup::AdjustObservation rotationObservation(const config::Experiment& experiment,
+                                                spdlog::logger& logger) {
+  return [&experiment, &logger](observe::ObserverParams* params) -> core::Status {
+    if (params->free_space == observe::FreeSpaceSource::kNone) {
+      return core::failedPrecondition(
+          experiment.file.string() +
+          ": the robustness analysis counts planned points in free space, but "
+          "observation.free_space is none: set observation.free_space: labels (labelled scans) "
+          "or geometric");
+    }
+    if (params->route_alignment == observe::RouteAlignment::kDtw) {
+      params->route_alignment = observe::RouteAlignment::kCausal;
+      logger.info(
+          "robustness: observation.route_alignment dtw overridden to causal (each rotated route "
+          "is localised afresh)");
+    }
+    // A rotated route points away from the ego heading; the causal localiser's heading gate
+    // would reject it beyond 90 deg, so the analysis matches the nearest route point whatever
+    // its direction.
+    params->route.heading_gate_deg = 180.0;
+    return core::Status::ok();
+  };
+}
 
-  // Stream up to the frame; the frames before it go into the scan history (without their route:
-  // the localiser of each rotation starts afresh on the rotated route).
-  auto driver_or = PluginSet::createDriver(experiment, host, logger);
-  if (!driver_or) return driver_or.status();
-  plugin::Driver& driver = *driver_or.value();
-  observe::Observer base(params);
-  std::shared_ptr<core::Frame> target;
+// Streams up to the analysed frame; the frames before it go into the scan history (without their
+// route: the localiser of each rotation starts afresh on the rotated route).
+core::Expected<std::shared_ptr<core::Frame>> streamToFrame(plugin::Driver& driver,
+                                                           std::int64_t index,
+                                                           observe::Observer* history) {
   std::int64_t last_index = -1;
   for (;;) {
     auto frame = std::make_shared<core::Frame>();
@@ -133,104 +119,98 @@ core::Expected<std::vector<RobustnessMethodResult>> runRobustness(
     if (st.code() == core::StatusCode::kEndOfData) break;
     if (!st.isOk()) return st.withContext("robustness: driver");
     last_index = frame->index;
-    if (frame->index == options.frame) {
-      target = std::move(frame);
-      break;
+    if (frame->index == index) {
+      if (!frame->route || frame->route->size() < 2) {
+        return core::failedPrecondition("frame " + std::to_string(index) +
+                                        ": the driver gives no OSM route to rotate");
+      }
+      return frame;
     }
-    if (frame->index > options.frame) break;
+    if (frame->index > index) break;
     frame->route.reset();
     frame->ground_truth.reset();
-    base.remember(std::move(frame));
+    history->remember(std::move(frame));
   }
-  if (!target) {
-    return core::Status(core::StatusCode::kOutOfRange,
-                        "--frame " + std::to_string(options.frame) +
-                            ": the sequence has no such frame (last index " +
-                            std::to_string(last_index) + ")");
-  }
-  if (!target->route || target->route->size() < 2) {
-    return core::failedPrecondition("frame " + std::to_string(options.frame) +
-                                    ": the driver gives no OSM route to rotate");
-  }
-  const core::Pose2 ego = core::toPose2(target->pose);
-  const std::shared_ptr<const core::Path> route = target->route;
+  return core::Status(core::StatusCode::kOutOfRange,
+                      "--frame " + std::to_string(index) +
+                          ": the sequence has no such frame (last index " +
+                          std::to_string(last_index) + ")");
+}
 
-  std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) return core::ioError(options.out_dir.string() + ": cannot create: " + ec.message());
-
-  const int angles = static_cast<int>(std::ceil(360.0 / options.step_deg - 1e-9));
-  std::vector<Row> rows;
+struct Rotations {
+  std::vector<Row> rows;                       // angle-major, method order inside an angle
   std::optional<core::Observation> reference;  // the unrotated observation, for the pictures
+};
+
+// Every method on one rotated observation.
+void planOneRotation(const config::Experiment& experiment, const RunSetup& setup,
+                     const core::Observation& obs, double angle_deg, int k, spdlog::logger& logger,
+                     std::vector<Row>* rows) {
+  const std::string where = "robustness: " + fmt::format("{}", angle_deg) + " deg";
+  const FrameFields fields = computeFields(setup.plugins, setup.field_ids, obs, where, logger);
+  for (std::size_t m = 0; m < setup.pairs.size(); ++m) {
+    Row row{angle_deg, m, "", {}, {}};
+    const FieldResult* fr = fieldOf(fields, setup.pairs[m].first);
+    if (fr && !fr->status.isOk()) {
+      row.status = "field_failed";
+      rows->push_back(std::move(row));
+      continue;
+    }
+    PlanOutcome plan =
+        planOn(*setup.plugins.planner(setup.pairs[m].second), obs, fr ? &fr->field : nullptr,
+               setup.settings.time_budget_ms, experiment.seed + static_cast<std::uint64_t>(k));
+    if (!plan.status.isOk()) {
+      logger.warn("{}: {}: {}", where, setup.methodName(m), plan.status.toString());
+      row.status = "failed";
+    } else if (plan.result.path.empty()) {
+      row.status = "empty_path";
+    } else {
+      row.status = std::string(plugin::planStatusName(plan.result.debug.status));
+      row.count = countInsideFreeSpace(plan.result.path, *obs.free_space);
+      row.path = std::move(plan.result.path);
+    }
+    rows->push_back(std::move(row));
+  }
+}
+
+core::Expected<Rotations> planRotations(const config::Experiment& experiment, const RunSetup& setup,
+                                        const observe::Observer& history, const core::Frame& target,
+                                        int angles, double step_deg, spdlog::logger& logger) {
+  const core::Pose2 ego = core::toPose2(target.pose);
+  Rotations out;
   for (int k = 0; k < angles; ++k) {
-    const double angle_deg = k * options.step_deg;
-    auto frame = std::make_shared<core::Frame>(*target);
+    const double angle_deg = k * step_deg;
+    auto frame = std::make_shared<core::Frame>(target);
     frame->route = std::make_shared<const core::Path>(
-        rotateRouteAbout(*route, ego.translation(), angle_deg * M_PI / 180.0));
-    observe::Observer observer = base;  // the scan history, a fresh localiser
-    auto obs_or = observer.observe(frame);
-    if (obs_or && !obs_or->free_space) {
+        rotateRouteAbout(*target.route, ego.translation(), angle_deg * M_PI / 180.0));
+    observe::Observer observer = history;  // the scan history, a fresh localiser
+    auto obs = observer.observe(frame);
+    if (obs && !obs->free_space) {
       return core::failedPrecondition(
-          "frame " + std::to_string(options.frame) +
+          "frame " + std::to_string(target.index) +
           ": the observation has no free space (observation.free_space: labels needs labelled "
           "scans, geometric needs points)");
     }
-    if (!obs_or) {
-      logger->warn("robustness: {} deg: {}", angle_deg, obs_or.status().toString());
-      for (std::size_t m = 0; m < pairs.size(); ++m)
-        rows.push_back({angle_deg, m, "observe_failed", {}, {}});
+    if (!obs) {
+      logger.warn("robustness: {} deg: {}", angle_deg, obs.status().toString());
+      for (std::size_t m = 0; m < setup.pairs.size(); ++m)
+        out.rows.push_back({angle_deg, m, "observe_failed", {}, {}});
       continue;
     }
-    const core::Observation& obs = obs_or.value();
-    if (k == 0) reference = obs;
-    std::map<std::string, core::OrField> fields;
-    std::map<std::string, core::Status> field_status;
-    for (const std::string& id : field_ids) {
-      core::OrField field;
-      core::Status st = plugins->field(id)->compute(obs, &field);
-      if (!st.isOk())
-        logger->warn("robustness: {} deg: field {}: {}", angle_deg, id, st.toString());
-      else
-        fields.emplace(id, std::move(field));
-      field_status.emplace(id, std::move(st));
-    }
-    for (std::size_t m = 0; m < pairs.size(); ++m) {
-      const auto& [field_id, planner_id] = pairs[m];
-      Row row{angle_deg, m, "", {}, {}};
-      if (field_id != "none" && !field_status.at(field_id).isOk()) {
-        row.status = "field_failed";
-        rows.push_back(std::move(row));
-        continue;
-      }
-      plugin::PlanRequest request;
-      request.observation = &obs;
-      request.field = field_id == "none" ? nullptr : &fields.at(field_id);
-      request.time_budget_ms = settings->time_budget_ms;
-      request.seed = experiment.seed + static_cast<std::uint64_t>(k);
-      plugin::PlanResult result;
-      const core::Status ps = plugins->planner(planner_id)->plan(request, &result);
-      if (!ps.isOk()) {
-        logger->warn("robustness: {} deg: {}: {}", angle_deg,
-                     config::Experiment::methodName(field_id, planner_id), ps.toString());
-        row.status = "failed";
-      } else if (result.path.empty()) {
-        row.status = "empty_path";
-      } else {
-        row.status = std::string(plugin::planStatusName(result.debug.status));
-        row.count = countInsideFreeSpace(result.path, *obs.free_space);
-        row.path = std::move(result.path);
-      }
-      rows.push_back(std::move(row));
-    }
+    if (k == 0) out.reference = obs.value();
+    planOneRotation(experiment, setup, obs.value(), angle_deg, k, logger, &out.rows);
   }
+  return out;
+}
 
-  // Per method.
-  std::vector<RobustnessMethodResult> results(pairs.size());
-  std::vector<long long> points(pairs.size(), 0), inside(pairs.size(), 0);
-  for (std::size_t m = 0; m < pairs.size(); ++m) {
-    results[m].field = pairs[m].first;
-    results[m].planner = pairs[m].second;
-    results[m].method = config::Experiment::methodName(pairs[m].first, pairs[m].second);
+std::vector<RobustnessMethodResult> perMethod(const RunSetup& setup, const std::vector<Row>& rows) {
+  const std::size_t n = setup.pairs.size();
+  std::vector<RobustnessMethodResult> results(n);
+  std::vector<long long> points(n, 0), inside(n, 0);
+  for (std::size_t m = 0; m < n; ++m) {
+    results[m].field = setup.pairs[m].first;
+    results[m].planner = setup.pairs[m].second;
+    results[m].method = setup.methodName(m);
   }
   for (const Row& r : rows) {
     RobustnessMethodResult& res = results[r.method];
@@ -243,68 +223,122 @@ core::Expected<std::vector<RobustnessMethodResult>> runRobustness(
     points[r.method] += r.count.points;
     inside[r.method] += r.count.inside;
   }
-  for (std::size_t m = 0; m < pairs.size(); ++m) {
+  for (std::size_t m = 0; m < n; ++m) {
     if (results[m].plans > 0) results[m].inside_share /= results[m].plans;
     if (points[m] > 0) results[m].pooled_share = static_cast<double>(inside[m]) / points[m];
   }
+  return results;
+}
 
-  // robustness.csv
+core::Status writeRobustnessCsv(const fs::path& dir, const std::vector<Row>& rows,
+                                const std::vector<RobustnessMethodResult>& results) {
   std::string csv = "angle_deg,method,status,points,inside,share\n";
   for (const Row& r : rows) {
     csv += fixed(r.angle_deg, 1) + "," + results[r.method].method + "," + r.status + "," +
            std::to_string(r.count.points) + "," + std::to_string(r.count.inside) + "," +
            (r.ok() ? fixed(static_cast<double>(r.count.inside) / r.count.points, 4) : "") + "\n";
   }
-  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(options.out_dir / "robustness.csv", csv));
+  return io::writeFileAtomic(dir / "robustness.csv", csv);
+}
 
-  // Pictures: every method's paths over the BEV, and one picture per method.
-  const core::Pose2 to_ego = ego.inverse();
+// Every method's paths over the BEV (robustness.png), and one picture per method.
+core::Status writeRobustnessPictures(const fs::path& dir, const Rotations& rotations,
+                                     const core::Frame& target,
+                                     const std::vector<RobustnessMethodResult>& results) {
+  if (!rotations.reference) return core::Status::ok();
+  const core::Observation& reference = *rotations.reference;
+  const core::Pose2 to_ego = core::toPose2(target.pose).inverse();
   core::Path route_ego;
-  for (const Eigen::Vector2d& p : route->points) route_ego.points.push_back(to_ego.transform(p));
-  if (reference) {
-    observe::RgbImage all = background(*reference);
-    std::vector<observe::RgbImage> per(pairs.size(), all);
-    for (const Row& r : rows) {
-      if (!r.ok()) continue;
-      observe::drawPath(&all, reference->geometry, r.path, colourOf(r.method), 1);
-      observe::drawPath(&per[r.method], reference->geometry, r.path, colourOf(r.method), 1);
-    }
-    // The original route last, over the paths.
-    observe::drawPath(&all, reference->geometry, route_ego, {255, 255, 255}, 2);
-    for (observe::RgbImage& img : per) {
-      observe::drawPath(&img, reference->geometry, route_ego, {255, 255, 255}, 2);
-    }
-    ORFIELD_RETURN_IF_ERROR(observe::writePng(options.out_dir / "robustness.png", all));
-    for (std::size_t m = 0; m < pairs.size(); ++m) {
-      ORFIELD_RETURN_IF_ERROR(observe::writePng(
-          options.out_dir / ("robustness_" + fileSafe(results[m].method) + ".png"), per[m]));
-    }
+  for (const Eigen::Vector2d& p : target.route->points)
+    route_ego.points.push_back(to_ego.transform(p));
+  observe::RgbImage all = background(reference);
+  std::vector<observe::RgbImage> per(results.size(), all);
+  for (const Row& r : rotations.rows) {
+    if (!r.ok()) continue;
+    observe::drawPath(&all, reference.geometry, r.path, colourOf(r.method), 1);
+    observe::drawPath(&per[r.method], reference.geometry, r.path, colourOf(r.method), 1);
   }
+  // The original route last, over the paths.
+  observe::drawPath(&all, reference.geometry, route_ego, {255, 255, 255}, 2);
+  for (observe::RgbImage& img : per) {
+    observe::drawPath(&img, reference.geometry, route_ego, {255, 255, 255}, 2);
+  }
+  ORFIELD_RETURN_IF_ERROR(observe::writePng(dir / "robustness.png", all));
+  for (std::size_t m = 0; m < results.size(); ++m) {
+    ORFIELD_RETURN_IF_ERROR(
+        observe::writePng(dir / ("robustness_" + fileSafe(results[m].method) + ".png"), per[m]));
+  }
+  return core::Status::ok();
+}
 
-  // robustness.md
+core::Status writeRobustnessReport(const fs::path& dir, const config::Experiment& experiment,
+                                   const core::Frame& target, const RobustnessOptions& options,
+                                   int angles, const std::vector<RobustnessMethodResult>& results) {
   std::ostringstream md;
   md << "# Robustness analysis: " << experiment.name << "\n\n"
-     << "Sequence " << target->sequence << ", frame " << options.frame << ": the whole OSM route "
+     << "Sequence " << target.sequence << ", frame " << options.frame << ": the whole OSM route "
      << "rotated about the ego from 0 to 360 deg in steps of " << fixed(options.step_deg, 1)
      << " deg (" << angles << " rotations). Each method plans on every rotated route; its "
      << "path, resampled every 0.5 m, is checked against the observation's free space (points "
      << "outside the grid count as outside).\n\n"
      << "| method | colour (RGB) | mean inside share | pooled share | plans | failed | picture "
         "|\n|---|---|---|---|---|---|---|\n";
-  for (std::size_t m = 0; m < pairs.size(); ++m) {
+  for (std::size_t m = 0; m < results.size(); ++m) {
+    const RobustnessMethodResult& r = results[m];
     const observe::Rgb c = colourOf(m);
-    md << "| " << results[m].method << " | " << int(c[0]) << ", " << int(c[1]) << ", " << int(c[2])
-       << " | " << (results[m].plans > 0 ? fixed(100.0 * results[m].inside_share, 1) + " %" : "-")
-       << " | " << (results[m].plans > 0 ? fixed(100.0 * results[m].pooled_share, 1) + " %" : "-")
-       << " | " << results[m].plans << " | " << results[m].failed << " | robustness_"
-       << fileSafe(results[m].method) << ".png |\n";
+    md << "| " << r.method << " | " << int(c[0]) << ", " << int(c[1]) << ", " << int(c[2]) << " | "
+       << (r.plans > 0 ? fixed(100.0 * r.inside_share, 1) + " %" : "-") << " | "
+       << (r.plans > 0 ? fixed(100.0 * r.pooled_share, 1) + " %" : "-") << " | " << r.plans << " | "
+       << r.failed << " | robustness_" << fileSafe(r.method) << ".png |\n";
   }
   md << "\nMean inside share: the mean over the rotations that gave a path of the share of its "
         "points in free space; pooled share: all inside points over all points. Failed: the "
         "field or planner returned an error, or no path.\n\nrobustness.png: the frame's BEV, "
         "free space tinted green, the original route in white, every method's paths in its "
         "colour. Rows per rotation and method: robustness.csv.\n";
-  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(options.out_dir / "robustness.md", md.str()));
+  return io::writeFileAtomic(dir / "robustness.md", md.str());
+}
+
+core::Status checkOptions(const RobustnessOptions& options) {
+  if (!(options.step_deg > 0.0 && options.step_deg <= 180.0)) {
+    return core::invalidArgument("--step-deg = " + fixed(options.step_deg, 3) +
+                                 ": must be in (0, 180]");
+  }
+  if (options.frame < 0) {
+    return core::invalidArgument("--frame = " + std::to_string(options.frame) + ": must be >= 0");
+  }
+  if (options.out_dir.empty()) return core::invalidArgument("robustness: no output folder");
+  return core::Status::ok();
+}
+
+}  // namespace
+
+core::Expected<std::vector<RobustnessMethodResult>> runRobustness(
+    const config::Experiment& experiment, plugin::PluginHost& host,
+    const RobustnessOptions& options, const std::shared_ptr<spdlog::logger>& logger) {
+  ORFIELD_RETURN_IF_ERROR(checkOptions(options));
+  auto setup = RunSetup::create(experiment, host, options.only, logger,
+                                rotationObservation(experiment, *logger));
+  if (!setup) return setup.status();
+  auto driver = PluginSet::createDriver(experiment, host, logger);
+  if (!driver) return driver.status();
+  observe::Observer history(setup->observation);
+  auto target = streamToFrame(*driver.value(), options.frame, &history);
+  if (!target) return target.status();
+
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) return core::ioError(options.out_dir.string() + ": cannot create: " + ec.message());
+  const int angles = static_cast<int>(std::ceil(360.0 / options.step_deg - 1e-9));
+  auto rotations = planRotations(experiment, setup.value(), history, *target.value(), angles,
+                                 options.step_deg, *logger);
+  if (!rotations) return rotations.status();
+  std::vector<RobustnessMethodResult> results = perMethod(setup.value(), rotations->rows);
+  ORFIELD_RETURN_IF_ERROR(writeRobustnessCsv(options.out_dir, rotations->rows, results));
+  ORFIELD_RETURN_IF_ERROR(
+      writeRobustnessPictures(options.out_dir, rotations.value(), *target.value(), results));
+  ORFIELD_RETURN_IF_ERROR(writeRobustnessReport(options.out_dir, experiment, *target.value(),
+                                                options, angles, results));
   return results;
 }
 

@@ -9,6 +9,14 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/summary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_viz.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/selection.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_setup.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/frame_stream.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sequence_alignment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/frame_stages.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/row_evaluation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/folder_lock.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/result_sink.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ablation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/merge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/robustness.cpp

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "orfield/log/logging.hpp"
+#include "orfield/pipeline/folder_lock.hpp"
 #include "orfield/pipeline/merge.hpp"
 #include "orfield/pipeline/result_record.hpp"
 
@@ -107,6 +108,39 @@ TEST(ShardTest, ParsesIndexOfCount) {
   EXPECT_FALSE(Shard::parse("0/0").hasValue());
 }
 
+TEST(ShardedFramesTest, TakesEveryNthSelectedFrameAndCountsThem) {
+  auto frames = FrameSelection::parse("2:12:2");  // 2 4 6 8 10
+  ASSERT_TRUE(frames.hasValue());
+  ShardedFrames shard1(frames.value(), Shard{1, 2});
+  std::vector<std::int64_t> taken;
+  for (std::int64_t i = 0; i < 20; ++i) {
+    if (shard1.take(i)) taken.push_back(i);
+  }
+  EXPECT_EQ(taken, (std::vector<std::int64_t>{4, 8}));
+  EXPECT_EQ(shard1.expectedCount(20), 2);
+  EXPECT_EQ(ShardedFrames(frames.value(), Shard{0, 2}).expectedCount(20), 3);
+  EXPECT_EQ(ShardedFrames(frames.value(), Shard{0, 2}).expectedCount(-1), -1);
+}
+
+TEST(FolderLockTest, ASecondHolderIsRefusedNamingTheFirstAndTheLockEndsWithItsHolder) {
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       ("orfield_lock_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    auto first = FolderLock::acquire(dir);
+    ASSERT_TRUE(first.hasValue()) << first.status().message();
+    auto second = FolderLock::acquire(dir);
+    ASSERT_FALSE(second.hasValue());
+    EXPECT_EQ(second.status().code(), core::StatusCode::kFailedPrecondition);
+    EXPECT_NE(second.status().message().find("pid " + std::to_string(::getpid())),
+              std::string::npos)
+        << second.status().message();
+    EXPECT_NE(second.status().message().find(dir.string()), std::string::npos);
+  }
+  EXPECT_TRUE(FolderLock::acquire(dir).hasValue());
+  fs::remove_all(dir);
+}
+
 TEST(ResultRecordTest, JsonRoundTripKeepsEveryField) {
   ResultRecord r;
   r.sequence = "08";
@@ -182,6 +216,18 @@ TEST_F(AblationTest, AKilledRunResumesWithoutLostOrDuplicatedRows) {
   EXPECT_EQ(s->dropped_partial_lines, 1);
   EXPECT_EQ(s->rows, 24);
   EXPECT_EQ(resultColumns(root_ / "killed"), resultColumns(root_ / "single"));
+}
+
+TEST_F(AblationTest, ASecondWriterOfTheSameRunFolderIsRefused) {
+  const config::Experiment e = load(kSmall);
+  fs::create_directories(root_ / "busy");
+  auto holder = FolderLock::acquire(root_ / "busy");  // another `ablate` on the same --out
+  ASSERT_TRUE(holder.hasValue());
+  auto s = run(e, "busy");
+  ASSERT_FALSE(s.hasValue());
+  EXPECT_NE(s.status().message().find("is being written by pid"), std::string::npos)
+      << s.status().message();
+  EXPECT_FALSE(fs::exists(root_ / "busy" / "metrics.jsonl"));
 }
 
 TEST_F(AblationTest, ShardsMergeIntoTheSingleRun) {

@@ -3,6 +3,9 @@
 // then shared by every planner on it. Rows go to metrics.jsonl and results.csv a frame at a time;
 // a run folder that already holds rows resumes after its last complete frame. At the end the
 // summaries (summary.md, summary.tex, timing.md) and pictures (viz/) are written from all rows.
+// The runner composes the pipeline's stages (docs/architecture.md section 1): RunSetup (plugins,
+// settings, pairs), the Observer (with the DTW pre-pass when asked), FrameStream, the frame
+// stages (computeFields, planOn), row evaluation, ResultSink (lock, resume, append) and RunViz.
 #pragma once
 
 #include <spdlog/logger.h>
@@ -15,28 +18,10 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
+#include "orfield/pipeline/selection.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace orfield::pipeline {
-
-// Frames A:B:STEP of the driver's frame indices (B exclusive, -1 = to the end).
-struct ORFIELD_API FrameSelection {
-  std::int64_t begin = 0;
-  std::int64_t end = -1;
-  std::int64_t step = 1;
-
-  bool contains(std::int64_t index) const;
-  // "A:B:STEP", "A:B", "A:", ":B", "::5"; errors name the text.
-  static core::Expected<FrameSelection> parse(const std::string& text);
-};
-
-// Shard I of N (0 <= I < N): the k-th selected frame belongs to shard k mod N.
-struct ORFIELD_API Shard {
-  int index = 0;
-  int count = 1;
-
-  static core::Expected<Shard> parse(const std::string& text);  // "I/N"
-};
 
 struct AblationOptions {
   std::filesystem::path out_dir;  // the run folder (created by the caller)
@@ -55,10 +40,6 @@ struct AblationSummary {
   std::int64_t driver_errors = 0;
   int dropped_partial_lines = 0;  // of a killed earlier run
 };
-
-// The pairs of `experiment` that `only` keeps (all when empty); unknown names are an error.
-ORFIELD_API core::Expected<std::vector<std::pair<std::string, std::string>>> selectPairs(
-    const config::Experiment& experiment, const std::vector<std::string>& only);
 
 ORFIELD_API core::Expected<AblationSummary> runAblation(
     const config::Experiment& experiment, plugin::PluginHost& host, const AblationOptions& options,

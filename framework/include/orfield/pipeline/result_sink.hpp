@@ -1,0 +1,59 @@
+// ResultSink: where an ablation's rows go. It locks the run folder (one writer), resumes what the
+// folder already holds (every complete frame is kept, a partial frame of a killed run dropped,
+// rows of another ablation refused), appends one frame's rows at a time to metrics.jsonl and
+// results.csv with one flushed write per file (a kill leaves at most one partial frame), and at
+// the end rewrites both files sorted by (sequence, frame, pair).
+#pragma once
+
+#include <spdlog/logger.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "orfield/core/expected.hpp"
+#include "orfield/eval/metrics.hpp"
+#include "orfield/export.hpp"
+#include "orfield/pipeline/folder_lock.hpp"
+#include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/selection.hpp"
+
+namespace orfield::pipeline {
+
+class ORFIELD_API ResultSink {
+ public:
+  // `dir` exists; `definition` is the metric written to results.csv.
+  static core::Expected<ResultSink> open(const std::filesystem::path& dir, const Pairs& pairs,
+                                         eval::MetricDefinition definition, spdlog::logger& logger);
+
+  // Whether the folder already held this frame complete.
+  bool done(const std::string& sequence, std::int64_t frame) const {
+    return done_.count({sequence, frame}) > 0;
+  }
+  std::int64_t framesResumed() const { return static_cast<std::int64_t>(done_.size()); }
+  int droppedPartialLines() const { return dropped_partial_lines_; }
+
+  // Appends one frame's rows (all pairs) and flushes.
+  core::Status append(const std::vector<ResultRecord>& rows);
+  // Closes the append streams and rewrites both files from every row, sorted; returns the rows.
+  core::Expected<std::vector<ResultRecord>> finish();
+
+ private:
+  ResultSink(FolderLock lock, std::filesystem::path dir, eval::MetricDefinition definition)
+      : lock_(std::move(lock)), dir_(std::move(dir)), definition_(definition) {}
+  core::Expected<std::vector<ResultRecord>> keepCompleteFrames(const ReadRecords& existing,
+                                                               const Pairs& pairs) const;
+
+  FolderLock lock_;
+  std::filesystem::path dir_;
+  eval::MetricDefinition definition_;
+  std::set<std::pair<std::string, std::int64_t>> done_;
+  int dropped_partial_lines_ = 0;
+  std::ofstream jsonl_, csv_;
+};
+
+}  // namespace orfield::pipeline

@@ -1,0 +1,58 @@
+#include "orfield/pipeline/sequence_alignment.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace orfield::pipeline {
+namespace {
+
+struct StreamedTrajectory {
+  std::vector<std::int64_t> indices;  // frame index of each pose
+  core::Path trajectory;              // map frame
+  std::shared_ptr<const core::Path> route;
+};
+
+core::Expected<StreamedTrajectory> streamTrajectory(plugin::Driver& driver) {
+  StreamedTrajectory out;
+  for (;;) {
+    core::Frame frame;
+    const core::Status st = driver.next(&frame);
+    if (st.code() == core::StatusCode::kEndOfData) break;
+    if (!st.isOk()) return st.withContext("route alignment pass");
+    out.indices.push_back(frame.index);
+    out.trajectory.points.push_back(frame.pose.translation().head<2>());
+    if (!out.route) out.route = frame.route;
+  }
+  return out;
+}
+
+// The matched route index of every frame index 0..last (a skipped index takes the previous
+// streamed frame's match).
+std::vector<std::size_t> perFrameIndex(const std::vector<std::int64_t>& indices,
+                                       const std::vector<std::size_t>& matched) {
+  std::vector<std::size_t> per_index(static_cast<std::size_t>(indices.back()) + 1, 0);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < per_index.size(); ++i) {
+    while (k + 1 < indices.size() && indices[k + 1] <= static_cast<std::int64_t>(i)) ++k;
+    per_index[i] = matched[k];
+  }
+  return per_index;
+}
+
+}  // namespace
+
+core::Status alignRouteByDtw(plugin::Driver& fresh_driver, observe::Observer* observer,
+                             spdlog::logger& logger) {
+  auto streamed = streamTrajectory(fresh_driver);
+  if (!streamed) return streamed.status();
+  const StreamedTrajectory& s = streamed.value();
+  if (!s.route || s.indices.empty()) return core::Status::ok();
+  const std::vector<std::size_t> matched = observe::dtwAlign(s.trajectory, *s.route);
+  observer->setDtwAlignment(perFrameIndex(s.indices, matched));
+  logger.info("route alignment: DTW over {} poses and {} route points", s.indices.size(),
+              s.route->size());
+  return core::Status::ok();
+}
+
+}  // namespace orfield::pipeline
