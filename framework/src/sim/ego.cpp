@@ -65,6 +65,177 @@ core::Path smooth(const core::Path& p, int half_window) {
   return out;
 }
 
+// The town's roads as a directed graph (an arc per drivable direction) and the road count per
+// junction.
+struct DirectedRoads {
+  std::vector<std::vector<Arc>> adj;
+  std::vector<int> degree;
+};
+
+DirectedRoads directedRoads(const Town& town) {
+  const std::size_t n = town.junctions.size();
+  DirectedRoads g{std::vector<std::vector<Arc>>(n), std::vector<int>(n, 0)};
+  for (std::size_t k = 0; k < town.roads.size(); ++k) {
+    const TownRoad& r = town.roads[k];
+    const double len = r.centreline.lengthM();
+    if (r.lanes_forward > 0) g.adj[r.from].push_back({r.to, k, true, len});
+    if (r.lanes_backward > 0) g.adj[r.to].push_back({r.from, k, false, len});
+    ++g.degree[r.from];
+    ++g.degree[r.to];
+  }
+  return g;
+}
+
+// Start at a random junction with >= 3 roads, go to the farthest reachable junction; with
+// u_turn, by way of the first reachable dead end. Leaves route->legs empty when there is no route.
+void chooseLegs(const DirectedRoads& g, const EgoParams& params, std::mt19937_64& rng,
+                EgoRoute* route) {
+  const std::size_t n = g.adj.size();
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < n; ++i)
+    if (g.degree[i] >= 3) candidates.push_back(i);
+  if (candidates.empty())
+    for (std::size_t i = 0; i < n; ++i) candidates.push_back(i);
+  const std::size_t start = candidates[rng() % candidates.size()];
+  std::vector<double> dist;
+  (void)shortest(g.adj, start, start, &dist);
+  std::size_t goal = start;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::isfinite(dist[i]) && dist[i] > dist[goal]) goal = i;
+  }
+  if (params.u_turn) {
+    std::size_t dead = n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (g.degree[i] == 1 && std::isfinite(dist[i])) {
+        dead = i;
+        break;
+      }
+    if (dead < n) {
+      route->legs = shortest(g.adj, start, dead);
+      auto back = shortest(g.adj, dead, goal);
+      route->legs.insert(route->legs.end(), back.begin(), back.end());
+      route->has_u_turn = true;
+    }
+  }
+  if (route->legs.empty()) route->legs = shortest(g.adj, start, goal);
+}
+
+// The legs' centrelines joined into route->centreline, and the raw path of the right lane they
+// drive (offset to the right of the centreline, rounding a dead end's turning circle at a U-turn).
+core::Path traceRightLane(const Town& town, EgoRoute* route) {
+  const double w = town.params.lane_width_m;
+  core::Path lane;
+  for (std::size_t li = 0; li < route->legs.size(); ++li) {
+    const RouteLeg& leg = route->legs[li];
+    const TownRoad& r = town.roads[leg.road];
+    std::vector<Eigen::Vector2d> pts = r.centreline.points;
+    if (!leg.forward) std::reverse(pts.begin(), pts.end());
+    const int lanes_dir = leg.forward ? r.lanes_forward : r.lanes_backward;
+    const bool oneway = r.lanes_backward == 0;
+    const double offset = oneway ? (0.5 * lanes_dir - 0.5) * w : (lanes_dir - 0.5) * w;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (!route->centreline.points.empty() && i == 0) continue;
+      route->centreline.points.push_back(pts[i]);
+    }
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Eigen::Vector2d t =
+          (pts[std::min(i + 1, pts.size() - 1)] - pts[i > 0 ? i - 1 : 0]).normalized();
+      const Eigen::Vector2d right(t.y(), -t.x());
+      lane.points.push_back(pts[i] + right * offset);
+    }
+    // U-turn: round the dead end's turning circle (counter-clockwise, right-hand traffic).
+    const bool uturn_here = li + 1 < route->legs.size() && route->legs[li + 1].road == leg.road &&
+                            route->legs[li + 1].forward != leg.forward;
+    if (uturn_here) {
+      const Eigen::Vector2d c = pts.back();
+      const Eigen::Vector2d t = (pts.back() - pts[pts.size() - 2]).normalized();
+      const double a0 = std::atan2(-t.x(), t.y());  // angle of the right normal
+      const double radius = 6.0;
+      for (int k = 1; k < 24; ++k) {
+        const double a = a0 + M_PI * k / 24.0;
+        lane.points.push_back(c - t * 2.0 + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+    }
+  }
+  return lane;
+}
+
+// Resampled every 0.5 m, three passes of a moving average over smoothing_m, resampled again.
+core::Path smoothLane(core::Path lane, const EgoParams& params) {
+  lane = core::resampleByArcLength(lane, 0.5);
+  const int half_window = static_cast<int>(params.smoothing_m / 0.5 / 2);
+  for (int pass = 0; pass < 3; ++pass) lane = smooth(lane, half_window);
+  return core::resampleByArcLength(lane, 0.5);
+}
+
+// Speed per lane point: the lateral acceleration limit on the curvature, a slow start, a stop at
+// the end, then the acceleration limit forwards and the deceleration limit backwards.
+std::vector<double> speedProfile(const core::Path& lane, const EgoParams& params) {
+  const std::size_t m = lane.size();
+  std::vector<double> v(m, params.speed_max_mps);
+  for (std::size_t i = 1; i + 1 < m; ++i) {
+    const Eigen::Vector2d a = lane.points[i] - lane.points[i - 1],
+                          b = lane.points[i + 1] - lane.points[i];
+    const double turn = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+    const double kappa = turn / std::max(1e-6, 0.5 * (a.norm() + b.norm()));
+    if (kappa > 1e-6) v[i] = std::min(v[i], std::sqrt(params.lateral_accel_mps2 / kappa));
+  }
+  v.front() = std::min(v.front(), 0.6 * params.speed_max_mps);
+  v.back() = 0.0;
+  for (std::size_t i = 1; i < m; ++i) {
+    const double ds = (lane.points[i] - lane.points[i - 1]).norm();
+    v[i] = std::min(v[i], std::sqrt(v[i - 1] * v[i - 1] + 2 * params.accel_mps2 * ds));
+  }
+  for (std::size_t i = m - 1; i-- > 0;) {
+    const double ds = (lane.points[i + 1] - lane.points[i]).norm();
+    v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2 * params.decel_mps2 * ds));
+  }
+  return v;
+}
+
+// Drives the lane at speed v, integrating the arc length at rate_hz: route poses, stamps, speeds.
+void driveLane(const core::Path& lane, const std::vector<double>& v, const EgoParams& params,
+               EgoRoute* route) {
+  const std::size_t m = lane.size();
+  std::vector<double> s(m, 0.0);
+  for (std::size_t i = 1; i < m; ++i)
+    s[i] = s[i - 1] + (lane.points[i] - lane.points[i - 1]).norm();
+  const double dt = 1.0 / params.rate_hz;
+  double pos = 0.0, t = 0.0;
+  std::size_t seg = 0;
+  while (pos < s.back() - 0.5) {
+    while (seg + 2 < m && s[seg + 1] < pos) ++seg;
+    const double u = std::clamp((pos - s[seg]) / std::max(1e-9, s[seg + 1] - s[seg]), 0.0, 1.0);
+    const Eigen::Vector2d p = (1 - u) * lane.points[seg] + u * lane.points[seg + 1];
+    const std::size_t ahead = std::min(seg + 2, m - 1), behind = seg > 0 ? seg - 1 : 0;
+    const Eigen::Vector2d dir = lane.points[ahead] - lane.points[behind];
+    route->poses.push_back({p.x(), p.y(), std::atan2(dir.y(), dir.x())});
+    route->stamps_s.push_back(t);
+    const double speed = std::max(0.5, (1 - u) * v[seg] + u * v[seg + 1]);
+    route->speeds_mps.push_back(speed);
+    pos += speed * dt;
+    t += dt;
+  }
+}
+
+// Odometry: integrate the exact increments with a scale error and a yaw drift per metre.
+std::vector<core::Pose2> driftedOdometry(const std::vector<core::Pose2>& poses,
+                                         const EgoParams& params) {
+  std::vector<core::Pose2> odometry = poses;
+  if (params.odometry_drift_percent == 0.0 && params.odometry_yaw_drift_deg_per_100m == 0.0)
+    return odometry;
+  core::Pose2 acc = poses.front();
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    core::Pose2 inc = poses[i - 1].inverse() * poses[i];
+    const double len = std::hypot(inc.x, inc.y);
+    inc.x *= 1.0 + params.odometry_drift_percent / 100.0;
+    inc.y *= 1.0 + params.odometry_drift_percent / 100.0;
+    inc.yaw += params.odometry_yaw_drift_deg_per_100m * M_PI / 180.0 * len / 100.0;
+    acc = acc * inc;
+    odometry[i] = acc;
+  }
+  return odometry;
+}
 }  // namespace
 
 core::Status EgoParams::validate() const {
@@ -123,143 +294,16 @@ core::Expected<EgoRoute> planEgoRoute(const Town& town, const EgoParams& params,
   ORFIELD_RETURN_IF_ERROR(params.validate());
   if (town.roads.empty()) return core::invalidArgument("planEgoRoute: the town has no roads");
   std::mt19937_64 rng(seed ^ 0x9E3779B97F4A7C15ull);
-  const std::size_t n = town.junctions.size();
-  std::vector<std::vector<Arc>> adj(n);
-  std::vector<int> degree(n, 0);
-  for (std::size_t k = 0; k < town.roads.size(); ++k) {
-    const TownRoad& r = town.roads[k];
-    const double len = r.centreline.lengthM();
-    if (r.lanes_forward > 0) adj[r.from].push_back({r.to, k, true, len});
-    if (r.lanes_backward > 0) adj[r.to].push_back({r.from, k, false, len});
-    ++degree[r.from];
-    ++degree[r.to];
-  }
-  // Start at a random junction with >= 3 roads, go to the farthest reachable junction.
-  std::vector<std::size_t> candidates;
-  for (std::size_t i = 0; i < n; ++i)
-    if (degree[i] >= 3) candidates.push_back(i);
-  if (candidates.empty())
-    for (std::size_t i = 0; i < n; ++i) candidates.push_back(i);
-  const std::size_t start = candidates[rng() % candidates.size()];
-  std::vector<double> dist;
-  (void)shortest(adj, start, start, &dist);
-  std::size_t goal = start;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::isfinite(dist[i]) && dist[i] > dist[goal]) goal = i;
-  }
   EgoRoute route;
-  if (params.u_turn) {
-    std::size_t dead = n;
-    for (std::size_t i = 0; i < n; ++i)
-      if (degree[i] == 1 && std::isfinite(dist[i])) {
-        dead = i;
-        break;
-      }
-    if (dead < n) {
-      route.legs = shortest(adj, start, dead);
-      auto back = shortest(adj, dead, goal);
-      route.legs.insert(route.legs.end(), back.begin(), back.end());
-      route.has_u_turn = true;
-    }
-  }
-  if (route.legs.empty()) route.legs = shortest(adj, start, goal);
+  chooseLegs(directedRoads(town), params, rng, &route);
   if (route.legs.empty())
     return core::failedPrecondition("planEgoRoute: no route from the start junction");
-  // Centreline and the right-lane path.
-  const double w = town.params.lane_width_m;
-  core::Path lane;
-  for (std::size_t li = 0; li < route.legs.size(); ++li) {
-    const RouteLeg& leg = route.legs[li];
-    const TownRoad& r = town.roads[leg.road];
-    std::vector<Eigen::Vector2d> pts = r.centreline.points;
-    if (!leg.forward) std::reverse(pts.begin(), pts.end());
-    const int lanes_dir = leg.forward ? r.lanes_forward : r.lanes_backward;
-    const bool oneway = r.lanes_backward == 0;
-    const double offset = oneway ? (0.5 * lanes_dir - 0.5) * w : (lanes_dir - 0.5) * w;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (!route.centreline.points.empty() && i == 0) continue;
-      route.centreline.points.push_back(pts[i]);
-    }
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const Eigen::Vector2d t =
-          (pts[std::min(i + 1, pts.size() - 1)] - pts[i > 0 ? i - 1 : 0]).normalized();
-      const Eigen::Vector2d right(t.y(), -t.x());
-      lane.points.push_back(pts[i] + right * offset);
-    }
-    // U-turn: round the dead end's turning circle (counter-clockwise, right-hand traffic).
-    const bool uturn_here = li + 1 < route.legs.size() && route.legs[li + 1].road == leg.road &&
-                            route.legs[li + 1].forward != leg.forward;
-    if (uturn_here) {
-      const Eigen::Vector2d c = pts.back();
-      const Eigen::Vector2d t = (pts.back() - pts[pts.size() - 2]).normalized();
-      const double a0 = std::atan2(-t.x(), t.y());  // angle of the right normal
-      const double radius = 6.0;
-      for (int k = 1; k < 24; ++k) {
-        const double a = a0 + M_PI * k / 24.0;
-        lane.points.push_back(c - t * 2.0 + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
-      }
-    }
-  }
-  lane = core::resampleByArcLength(lane, 0.5);
-  const int half_window = static_cast<int>(params.smoothing_m / 0.5 / 2);
-  for (int pass = 0; pass < 3; ++pass) lane = smooth(lane, half_window);
-  lane = core::resampleByArcLength(lane, 0.5);
-  route.lane_path = lane;
-  // Curvature and the speed profile.
-  const std::size_t m = lane.size();
-  if (m < 4) return core::failedPrecondition("planEgoRoute: the route is shorter than 2 m");
-  std::vector<double> v(m, params.speed_max_mps);
-  for (std::size_t i = 1; i + 1 < m; ++i) {
-    const Eigen::Vector2d a = lane.points[i] - lane.points[i - 1],
-                          b = lane.points[i + 1] - lane.points[i];
-    const double turn = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
-    const double kappa = turn / std::max(1e-6, 0.5 * (a.norm() + b.norm()));
-    if (kappa > 1e-6) v[i] = std::min(v[i], std::sqrt(params.lateral_accel_mps2 / kappa));
-  }
-  v.front() = std::min(v.front(), 0.6 * params.speed_max_mps);
-  v.back() = 0.0;
-  for (std::size_t i = 1; i < m; ++i) {
-    const double ds = (lane.points[i] - lane.points[i - 1]).norm();
-    v[i] = std::min(v[i], std::sqrt(v[i - 1] * v[i - 1] + 2 * params.accel_mps2 * ds));
-  }
-  for (std::size_t i = m - 1; i-- > 0;) {
-    const double ds = (lane.points[i + 1] - lane.points[i]).norm();
-    v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2 * params.decel_mps2 * ds));
-  }
-  // Integrate along the arc length at rate_hz.
-  std::vector<double> s(m, 0.0);
-  for (std::size_t i = 1; i < m; ++i)
-    s[i] = s[i - 1] + (lane.points[i] - lane.points[i - 1]).norm();
-  const double dt = 1.0 / params.rate_hz;
-  double pos = 0.0, t = 0.0;
-  std::size_t seg = 0;
-  while (pos < s.back() - 0.5) {
-    while (seg + 2 < m && s[seg + 1] < pos) ++seg;
-    const double u = std::clamp((pos - s[seg]) / std::max(1e-9, s[seg + 1] - s[seg]), 0.0, 1.0);
-    const Eigen::Vector2d p = (1 - u) * lane.points[seg] + u * lane.points[seg + 1];
-    const std::size_t ahead = std::min(seg + 2, m - 1), behind = seg > 0 ? seg - 1 : 0;
-    const Eigen::Vector2d dir = lane.points[ahead] - lane.points[behind];
-    route.poses.push_back({p.x(), p.y(), std::atan2(dir.y(), dir.x())});
-    route.stamps_s.push_back(t);
-    const double speed = std::max(0.5, (1 - u) * v[seg] + u * v[seg + 1]);
-    route.speeds_mps.push_back(speed);
-    pos += speed * dt;
-    t += dt;
-  }
-  // Odometry: integrate the exact increments with a scale error and a yaw drift per metre.
-  route.odometry = route.poses;
-  if (params.odometry_drift_percent != 0.0 || params.odometry_yaw_drift_deg_per_100m != 0.0) {
-    core::Pose2 acc = route.poses.front();
-    for (std::size_t i = 1; i < route.poses.size(); ++i) {
-      core::Pose2 inc = route.poses[i - 1].inverse() * route.poses[i];
-      const double len = std::hypot(inc.x, inc.y);
-      inc.x *= 1.0 + params.odometry_drift_percent / 100.0;
-      inc.y *= 1.0 + params.odometry_drift_percent / 100.0;
-      inc.yaw += params.odometry_yaw_drift_deg_per_100m * M_PI / 180.0 * len / 100.0;
-      acc = acc * inc;
-      route.odometry[i] = acc;
-    }
-  }
+  route.lane_path = smoothLane(traceRightLane(town, &route), params);
+  const core::Path& lane = route.lane_path;
+  if (lane.size() < 4)
+    return core::failedPrecondition("planEgoRoute: the route is shorter than 2 m");
+  driveLane(lane, speedProfile(lane, params), params, &route);
+  route.odometry = driftedOdometry(route.poses, params);
   return route;
 }
 
