@@ -136,6 +136,124 @@ double curvatureCost(const orfield::core::Path& path, double ds) {
   return sum;
 }
 
+// The path resampled every ds as the optimiser's waypoints.
+std::vector<std::array<double, 2>> waypointsAlong(const orfield::core::Path& path, double ds) {
+  const orfield::core::Path init = orfield::core::resampleByArcLength(path, ds);
+  std::vector<std::array<double, 2>> x(init.size());
+  for (std::size_t i = 0; i < init.size(); ++i) x[i] = {init.points[i].x(), init.points[i].y()};
+  return x;
+}
+
+// Distance to the nearest cell outside the free space, in metres (1 km where none is), and its
+// bicubic interpolation for the Clearance residuals.
+struct ObstacleDistance {
+  orfield::core::Grid<float> metres;
+  std::unique_ptr<DistGrid> grid;
+  std::unique_ptr<DistInterp> interp;
+  Frame frame;
+};
+
+// Only with an obstacle weight and a non-empty free space in the observation; else null.
+std::unique_ptr<ObstacleDistance> obstacleDistance(const orfield::core::Observation* obs,
+                                                   const Params& params) {
+  if (!(params.obstacle_weight > 0.0 && obs != nullptr && obs->free_space &&
+        !obs->free_space->empty())) {
+    return nullptr;
+  }
+  auto d = std::make_unique<ObstacleDistance>();
+  d->metres = orfield::observe::maskDistance(*obs->free_space);
+  const double res = obs->free_space->geometry().resolution_m;
+  for (float& v : d->metres.values()) v = std::isfinite(v) ? static_cast<float>(v * res) : 1e3f;
+  const auto& fg = obs->free_space->geometry();
+  d->grid = std::make_unique<DistGrid>(d->metres.data(), 0, fg.rows, 0, fg.cols);
+  d->interp = std::make_unique<DistInterp>(*d->grid);
+  d->frame = Frame{fg.front_m, fg.left_m, fg.resolution_m};
+  return d;
+}
+
+// The residuals over the waypoints x: field alignment and spacing per segment, curvature per
+// inner waypoint, the start heading, clearance per free waypoint (with an obstacle distance).
+// The start waypoint is held constant.
+void addResiduals(const FieldInterp& field_interp, const Frame& frame,
+                  const ObstacleDistance* obstacles, const Eigen::Vector2d& start_heading,
+                  const Params& params, std::vector<std::array<double, 2>>& x,
+                  ceres::Problem* problem) {
+  const double ds = params.spacing_m;
+  const std::size_t n = x.size();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    problem->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<FieldAlignment, 2, 2, 2>(
+            new FieldAlignment{&field_interp, frame, std::sqrt(params.field_weight)}),
+        nullptr, x[i].data(), x[i + 1].data());
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<Spacing, 1, 2, 2>(
+                                  new Spacing{ds, std::sqrt(params.spacing_weight)}),
+                              nullptr, x[i].data(), x[i + 1].data());
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    problem->AddResidualBlock(new ceres::AutoDiffCostFunction<Curvature, 2, 2, 2, 2>(new Curvature{
+                                  std::sqrt(params.curvature_weight / ds) / (ds * ds)}),
+                              nullptr, x[i - 1].data(), x[i].data(), x[i + 1].data());
+  }
+  const Eigen::Vector2d& h = start_heading;
+  problem->AddResidualBlock(new ceres::AutoDiffCostFunction<StartHeading, 1, 2, 2>(
+                                new StartHeading{h.x(), h.y(), std::sqrt(params.heading_weight)}),
+                            nullptr, x[0].data(), x[1].data());
+  if (obstacles) {
+    for (std::size_t i = 1; i < n; ++i) {
+      problem->AddResidualBlock(new ceres::AutoDiffCostFunction<Clearance, 1, 2>(new Clearance{
+                                    obstacles->interp.get(), obstacles->frame,
+                                    params.safety_distance_m, std::sqrt(params.obstacle_weight)}),
+                                nullptr, x[i].data());
+    }
+  }
+  problem->SetParameterBlockConstant(x[0].data());
+}
+
+ceres::Solver::Summary solve(const Params& params, double time_left_ms, ceres::Problem* problem) {
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = params.max_iterations;
+  options.max_solver_time_in_seconds = std::max(1e-4, time_left_ms / 1000.0);
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, problem, &summary);
+  return summary;
+}
+
+// The base path's cost, kept for the comparison with the smoothed one.
+struct BaseCost {
+  double energy;  // field energy
+  double total;   // energy + curvature_weight * curvature cost
+};
+
+// The smoothed path replaces the base path only when Ceres found a usable solution of lower
+// energy + curvature cost; the debug energy and note say which was kept.
+void keepCheaper(orfield::core::Path smoothed, const ceres::Solver::Summary& summary,
+                 const orfield::plan::FieldEnergy& energy, const BaseCost& base,
+                 const Params& params, orfield::plugin::PlanResult* result) {
+  auto& debug = result->debug;
+  const double new_energy = energy.path(smoothed);
+  const double new_cost =
+      new_energy + params.curvature_weight * curvatureCost(smoothed, params.spacing_m);
+  debug.iterations = static_cast<int>(summary.iterations.size());
+  char buffer[256];
+  if (summary.IsSolutionUsable() && std::isfinite(new_cost) && new_cost < base.total) {
+    result->path = std::move(smoothed);
+    debug.energy = new_energy;
+    std::snprintf(buffer, sizeof(buffer),
+                  "ceres_smoothed: energy + curvature %.3f -> %.3f (energy %.3f -> %.3f)",
+                  base.total, new_cost, base.energy, new_energy);
+  } else {
+    debug.energy = base.energy;
+    std::snprintf(buffer, sizeof(buffer),
+                  "ceres_smoothed: fell back to the base path (energy + curvature %.3f, "
+                  "smoothed %.3f, ceres %s)",
+                  base.total, new_cost, summary.IsSolutionUsable() ? "usable" : "failed");
+  }
+  debug.note = buffer;
+}
+
 class CeresSmoothedPlanner : public orfield::plugin::Planner {
  public:
   static constexpr double kBaseShare = 0.7;
@@ -195,12 +313,9 @@ class CeresSmoothedPlanner : public orfield::plugin::Planner {
     const orfield::plan::FieldEnergy energy(field);
     const double ds = params_.spacing_m;
     const double base_energy = energy.path(result->path);
-    const double base_cost =
-        base_energy + params_.curvature_weight * curvatureCost(result->path, ds);
-
-    const orfield::core::Path init = orfield::core::resampleByArcLength(result->path, ds);
-    std::vector<std::array<double, 2>> x(init.size());
-    for (std::size_t i = 0; i < init.size(); ++i) x[i] = {init.points[i].x(), init.points[i].y()};
+    const BaseCost base{base_energy,
+                        base_energy + params_.curvature_weight * curvatureCost(result->path, ds)};
+    std::vector<std::array<double, 2>> x = waypointsAlong(result->path, ds);
     if (x.size() < 3) {
       debug.note = "ceres_smoothed: kept the base path (fewer than 3 waypoints)";
       debug.time_ms = elapsed_ms();
@@ -212,86 +327,21 @@ class CeresSmoothedPlanner : public orfield::plugin::Planner {
     const FieldGrid field_grid(reinterpret_cast<const float*>(field.vectors().data()), 0, g.rows, 0,
                                g.cols);
     const FieldInterp field_interp(field_grid);
-    std::optional<orfield::core::Grid<float>> dist_m;
-    std::unique_ptr<DistGrid> dist_grid;
-    std::unique_ptr<DistInterp> dist_interp;
-    const orfield::core::Observation* obs = request.observation;
-    if (params_.obstacle_weight > 0.0 && obs != nullptr && obs->free_space &&
-        !obs->free_space->empty()) {
-      dist_m = orfield::observe::maskDistance(*obs->free_space);
-      const double res = obs->free_space->geometry().resolution_m;
-      for (float& v : dist_m->values()) v = std::isfinite(v) ? static_cast<float>(v * res) : 1e3f;
-      const auto& fg = obs->free_space->geometry();
-      dist_grid = std::make_unique<DistGrid>(dist_m->data(), 0, fg.rows, 0, fg.cols);
-      dist_interp = std::make_unique<DistInterp>(*dist_grid);
-    }
-
+    const std::unique_ptr<ObstacleDistance> obstacles =
+        obstacleDistance(request.observation, params_);
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
-    const std::size_t n = x.size();
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<FieldAlignment, 2, 2, 2>(
-              new FieldAlignment{&field_interp, frame, std::sqrt(params_.field_weight)}),
-          nullptr, x[i].data(), x[i + 1].data());
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Spacing, 1, 2, 2>(
-                                   new Spacing{ds, std::sqrt(params_.spacing_weight)}),
-                               nullptr, x[i].data(), x[i + 1].data());
-    }
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Curvature, 2, 2, 2, 2>(new Curvature{
-                                   std::sqrt(params_.curvature_weight / ds) / (ds * ds)}),
-                               nullptr, x[i - 1].data(), x[i].data(), x[i + 1].data());
-    }
-    const Eigen::Vector2d h = request.start.heading();
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartHeading, 1, 2, 2>(
-                                 new StartHeading{h.x(), h.y(), std::sqrt(params_.heading_weight)}),
-                             nullptr, x[0].data(), x[1].data());
-    if (dist_interp) {
-      const auto& fg = obs->free_space->geometry();
-      const Frame dframe{fg.front_m, fg.left_m, fg.resolution_m};
-      for (std::size_t i = 1; i < n; ++i) {
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Clearance, 1, 2>(new Clearance{
-                                     dist_interp.get(), dframe, params_.safety_distance_m,
-                                     std::sqrt(params_.obstacle_weight)}),
-                                 nullptr, x[i].data());
-      }
-    }
-    problem.SetParameterBlockConstant(x[0].data());
-
-    ceres::Solver::Options options;
-    options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-    options.max_num_iterations = params_.max_iterations;
-    options.max_solver_time_in_seconds =
-        std::max(1e-4, (request.time_budget_ms - elapsed_ms()) / 1000.0);
-    options.num_threads = 1;
-    options.logging_type = ceres::SILENT;
-    ceres::Solver::Summary summary;
-    ceres::Solve(options, &problem, &summary);
+    addResiduals(field_interp, frame, obstacles.get(), request.start.heading(), params_, x,
+                 &problem);
+    const ceres::Solver::Summary summary =
+        solve(params_, request.time_budget_ms - elapsed_ms(), &problem);
 
     orfield::core::Path smoothed;
-    smoothed.points.reserve(n);
+    smoothed.points.reserve(x.size());
     for (const auto& p : x) smoothed.points.emplace_back(p[0], p[1]);
     smoothed.points.front() = request.start.translation();
-    const double new_energy = energy.path(smoothed);
-    const double new_cost = new_energy + params_.curvature_weight * curvatureCost(smoothed, ds);
-    debug.iterations = static_cast<int>(summary.iterations.size());
-    char buffer[256];
-    if (summary.IsSolutionUsable() && std::isfinite(new_cost) && new_cost < base_cost) {
-      result->path = std::move(smoothed);
-      debug.energy = new_energy;
-      std::snprintf(buffer, sizeof(buffer),
-                    "ceres_smoothed: energy + curvature %.3f -> %.3f (energy %.3f -> %.3f)",
-                    base_cost, new_cost, base_energy, new_energy);
-    } else {
-      debug.energy = base_energy;
-      std::snprintf(buffer, sizeof(buffer),
-                    "ceres_smoothed: fell back to the base path (energy + curvature %.3f, "
-                    "smoothed %.3f, ceres %s)",
-                    base_cost, new_cost, summary.IsSolutionUsable() ? "usable" : "failed");
-    }
-    debug.note = buffer;
+    keepCheaper(std::move(smoothed), summary, energy, base, params_, result);
     debug.time_ms = elapsed_ms();
     return Status::ok();
   }
