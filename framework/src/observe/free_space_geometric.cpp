@@ -349,22 +349,17 @@ Mask groundRegionNear(const std::uint8_t* cls, const core::GridGeometry& g, core
   return out;
 }
 
-}  // namespace
-
-core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const BevParams& bev,
-                                        const GeometricFreeSpaceParams& p) {
-  ORFIELD_RETURN_IF_ERROR(bev.validate());
-  ORFIELD_RETURN_IF_ERROR(p.validate());
+// One pass over the points: per cell the lowest point (w->lo) and the highest one below the
+// clearance (w->hi), as heights h = z + sensor height; the clearance is taken above the nominal
+// ground h = 0. Cells without points hold kNone (and -kNone).
+void cellHeightRange(const core::PointCloud& cloud, const BevParams& bev,
+                     const GeometricFreeSpaceParams& p, Workspace* w) {
   const core::GridGeometry& g = bev.geometry;
   const int rows = g.rows, cols = g.cols;
   const std::size_t n = g.cellCount();
   const float lift = static_cast<float>(bev.sensor_height_m);
-  thread_local Workspace w;
-
-  // One pass over the points: per cell the lowest point and the highest one below the
-  // clearance (h = z + sensor height; the clearance is taken above the nominal ground h = 0).
-  std::vector<float>& lo = w.lo;
-  std::vector<float>& hi = w.hi;
+  std::vector<float>& lo = w->lo;
+  std::vector<float>& hi = w->hi;
   lo.assign(n, kNone);
   hi.assign(n, -kNone);
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
@@ -382,13 +377,18 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
     lo[k] = std::min(lo[k], h);
     if (h <= clearance) hi[k] = std::max(hi[k], h);
   }
-  const Plane plane = fitGround(lo, g, p);
+}
 
-  // Heights above the ground plane, then the per-cell classes: obstacle (a point higher than
-  // obstacle_height), raised (the lowest point more than max_step above the ground or 2
-  // max_step below it, or a step inside the cell), ground.
-  std::vector<std::uint8_t>& cls = w.cls;
-  cls.assign(n, kUnobserved);
+// Heights above the ground plane (w->lo and w->hi in place), then the per-cell classes (w->cls):
+// obstacle (a point higher than obstacle_height), raised (the lowest point more than max_step
+// above the ground or 2 max_step below it, or a step inside the cell), ground.
+void classifyCells(const Plane& plane, const core::GridGeometry& g,
+                   const GeometricFreeSpaceParams& p, Workspace* w) {
+  const int rows = g.rows, cols = g.cols;
+  std::vector<float>& lo = w->lo;
+  std::vector<float>& hi = w->hi;
+  std::vector<std::uint8_t>& cls = w->cls;
+  cls.assign(g.cellCount(), kUnobserved);
   const float step = static_cast<float>(p.max_step_m);
   const float obstacle = static_cast<float>(p.obstacle_height_m);
   for (int r = 0; r < rows; ++r) {
@@ -412,14 +412,22 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
       }
     }
   }
-  // Height-step and slope tests between ground cells: the higher side of a step larger than
-  // max_step to an observed 8-neighbour, and cells where the lowest points rise faster than
-  // max_slope over +-2 cells (rows or columns), are raised.
+}
+
+// Height-step and slope tests between ground cells: the higher side of a step larger than
+// max_step to an observed 8-neighbour, and cells where the lowest points rise faster than
+// max_slope over +-2 cells (rows or columns), are raised.
+void raiseStepsAndSlopes(const core::GridGeometry& g, const GeometricFreeSpaceParams& p,
+                         Workspace* w) {
+  const int rows = g.rows, cols = g.cols;
+  const std::vector<float>& lo = w->lo;
+  std::vector<std::uint8_t>& cls = w->cls;
+  const float step = static_cast<float>(p.max_step_m);
   const float max_rise =
       static_cast<float>(4.0 * g.resolution_m * std::tan(p.max_slope_deg * M_PI / 180.0));
   // Minimum of the lowest points over 3 columns, then over 3 rows (unobserved = +inf).
-  std::vector<float>& m3 = w.tmp;
-  m3.resize(n);
+  std::vector<float>& m3 = w->tmp;
+  m3.resize(g.cellCount());
   for (int r = 0; r < rows && cols >= 2; ++r) {
     const float* l = &lo[static_cast<std::size_t>(r) * cols];
     float* m = &m3[static_cast<std::size_t>(r) * cols];
@@ -446,12 +454,13 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
       cr[c] = (cr[c] == kGround && (step_up || steep)) ? std::uint8_t{kRaised} : cr[c];
     }
   }
+}
 
-  // The label padding on these classes: unobserved cells near the ego are ground (the blind
-  // circle under the sensor), unobserved cells take the nearest observed class within
-  // fill_radius, small regions are dropped and filled again, the ground region of the ego.
+// Unobserved cells within `radius` cells of the ego are ground: the blind circle under the sensor.
+void padEgoCircle(const core::GridGeometry& g, int radius, std::uint8_t* cls) {
+  const int rows = g.rows, cols = g.cols;
   const core::CellIndex ego = g.egoCell();
-  const int pr = p.ego_pad_radius_cells;
+  const int pr = radius;
   for (int r = std::max(0, ego.row - pr); r <= std::min(rows - 1, ego.row + pr); ++r) {
     for (int c = std::max(0, ego.col - pr); c <= std::min(cols - 1, ego.col + pr); ++c) {
       const std::size_t k = static_cast<std::size_t>(r) * cols + c;
@@ -461,6 +470,28 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
       }
     }
   }
+}
+
+}  // namespace
+
+core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const BevParams& bev,
+                                        const GeometricFreeSpaceParams& p) {
+  ORFIELD_RETURN_IF_ERROR(bev.validate());
+  ORFIELD_RETURN_IF_ERROR(p.validate());
+  const core::GridGeometry& g = bev.geometry;
+  const int rows = g.rows, cols = g.cols;
+  thread_local Workspace w;
+
+  cellHeightRange(cloud, bev, p, &w);
+  const Plane plane = fitGround(w.lo, g, p);
+  classifyCells(plane, g, p, &w);
+  raiseStepsAndSlopes(g, p, &w);
+
+  // The label padding on these classes: unobserved cells near the ego are ground (the blind
+  // circle under the sensor), unobserved cells take the nearest observed class within
+  // fill_radius, small regions are dropped and filled again, the ground region of the ego.
+  std::vector<std::uint8_t>& cls = w.cls;
+  padEgoCircle(g, p.ego_pad_radius_cells, cls.data());
   // The label padding fills twice (before and after the cleaning), the second time from the
   // cells filled the first time: its reach is twice the radius. One fill of twice the radius,
   // the cleaning, then the refill of the cleaned cells does the same in one distance pass.
@@ -471,10 +502,10 @@ core::Expected<Mask> geometricFreeSpace(const core::PointCloud& cloud, const Bev
   refillRemoved(cls.data(), rows, cols, reach, w.removed, &w);
   if (!p.connected_to_ego) {
     Mask free(g, 0);
-    for (std::size_t k = 0; k < n; ++k) free.data()[k] = cls[k] == kGround;
+    for (std::size_t k = 0; k < g.cellCount(); ++k) free.data()[k] = cls[k] == kGround;
     return free;
   }
-  return groundRegionNear(cls.data(), g, ego, &w);
+  return groundRegionNear(cls.data(), g, g.egoCell(), &w);
 }
 
 }  // namespace orfield::observe
