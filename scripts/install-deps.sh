@@ -18,7 +18,7 @@ PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools used by the test suite
-  python3 python3-yaml
+  python3 python3-yaml universal-ctags
 )
 
 missing=()
