@@ -2,13 +2,14 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "orfield/pipeline/drive.hpp"
 #include "orfield/pipeline/merge.hpp"
 
 namespace orfield::cli {
 namespace {
 
 void setup(CLI::App& app, GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("merge", "Merge ablation run folders (shards) into one");
+  auto* cmd = app.add_subcommand("merge", "Merge ablation or drive run folders (shards) into one");
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("DIR", *dirs, "Run folders of one ablation")->required()->expected(1, -1);
@@ -26,6 +27,16 @@ void setup(CLI::App& app, GlobalOptions& options) {
     if (ec) {
       std::cerr << *out << ": cannot create: " << ec.message() << "\n";
       throw Exit{1};
+    }
+    if (std::filesystem::exists(paths.front() / "drive.jsonl")) {  // shards of `orfield drive`
+      auto drives = pipeline::mergeDriveRuns(paths, *out, logger);
+      if (!drives) {
+        std::cerr << drives.status().message() << "\n";
+        throw Exit{1};
+      }
+      std::cout << "merged " << paths.size() << " drive folders: " << drives.value()
+                << " drives into " << *out << "\n";
+      return;
     }
     auto summary = pipeline::mergeRuns(paths, *out, logger);
     if (!summary) {

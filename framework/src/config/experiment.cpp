@@ -7,6 +7,7 @@
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/log/logging.hpp"
 #include "orfield/observe/observer.hpp"
+#include "orfield/pipeline/drive_settings.hpp"
 #include "orfield/pipeline/evaluation_settings.hpp"
 
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ namespace {
 
 const std::vector<std::string> kTopLevelKeys = {
     "name",   "description", "seed",     "plugin_paths", "driver",
-    "fields", "planners",    "ablation", "observation",  "evaluation"};
+    "fields", "planners",    "ablation", "observation",  "evaluation", "drive"};
 
 class Loader {
  public:
@@ -99,6 +100,16 @@ class Loader {
       auto settings = pipeline::EvaluationSettings::fromYaml(ev);
       if (!settings) issue(ev, "evaluation", settings.status().message());
       exp_.evaluation = YAML::Clone(ev);
+    }
+    if (const YAML::Node dr = root["drive"]) {
+      auto settings = pipeline::DriveSettings::fromYaml(dr, file_.parent_path());
+      if (!settings) issue(dr, "drive", settings.status().message());
+      exp_.drive = YAML::Clone(dr);
+      // The recorded config must re-run from any folder: scene paths become absolute.
+      if (settings && exp_.drive["scenes"]) {
+        for (std::size_t i = 0; i < settings->scenes.size(); ++i)
+          exp_.drive["scenes"][i]["sim"] = settings->scenes[i].sim_config.string();
+      }
     }
   }
 
@@ -294,6 +305,7 @@ YAML::Node effectiveConfig(const Experiment& e) {
   root["ablation"] = ablation;
   if (e.observation && !e.observation.IsNull()) root["observation"] = YAML::Clone(e.observation);
   if (e.evaluation && !e.evaluation.IsNull()) root["evaluation"] = YAML::Clone(e.evaluation);
+  if (e.drive && !e.drive.IsNull()) root["drive"] = YAML::Clone(e.drive);
   return root;
 }
 

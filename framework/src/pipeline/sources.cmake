@@ -1,5 +1,6 @@
 # framework/src/pipeline: run folders, the dry run and the ablation runner (with its result
-# files, summaries and pictures).
+# files, summaries and pictures), and the records and report of `orfield drive` (drive_report.cpp
+# draws with OpenCV, found and linked by eval/sources.cmake).
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/run_folder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dry_run.cpp
@@ -20,4 +21,8 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/ablation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/merge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/robustness.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/drive_settings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/drive.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/drive_record.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/drive_report.cpp
 )

@@ -120,6 +120,40 @@ void chooseLegs(const DirectedRoads& g, const EgoParams& params, std::mt19937_64
   if (route->legs.empty()) route->legs = shortest(g.adj, start, goal);
 }
 
+// A closed tour from `start`: repeatedly drive to the nearest road not yet driven (in either
+// direction) and along it, until `coverage` of the roads are driven or none is reachable, then
+// back to the start. A dead-end road is driven in and out (a U-turn at its end).
+std::vector<RouteLeg> chooseTourLegs(const DirectedRoads& g, std::size_t road_count,
+                                     std::size_t start, double coverage) {
+  std::vector<bool> driven(road_count, false);
+  std::size_t driven_count = 0, at = start;
+  std::vector<RouteLeg> legs;
+  auto drive = [&](const std::vector<RouteLeg>& part) {
+    for (const RouteLeg& l : part) {
+      legs.push_back(l);
+      if (!driven[l.road]) driven[l.road] = true, ++driven_count;
+    }
+  };
+  while (driven_count < coverage * static_cast<double>(road_count)) {
+    std::vector<double> dist;
+    (void)shortest(g.adj, at, at, &dist);
+    const Arc* next = nullptr;
+    std::size_t next_from = 0;
+    for (std::size_t u = 0; u < g.adj.size(); ++u) {
+      if (!std::isfinite(dist[u])) continue;
+      for (const Arc& e : g.adj[u]) {
+        if (!driven[e.road] && (!next || dist[u] < dist[next_from])) next = &e, next_from = u;
+      }
+    }
+    if (!next) break;  // every reachable road is driven
+    drive(shortest(g.adj, at, next_from));
+    drive({{next->road, next->forward}});
+    at = next->to;
+  }
+  drive(shortest(g.adj, at, start));
+  return legs;
+}
+
 // The legs' centrelines joined into route->centreline, and the raw path of the right lane they
 // drive (offset to the right of the centreline, rounding a dead end's turning circle at a U-turn).
 core::Path traceRightLane(const Town& town, EgoRoute* route) {
@@ -303,6 +337,42 @@ core::Expected<EgoRoute> planEgoRoute(const Town& town, const EgoParams& params,
   if (lane.size() < 4)
     return core::failedPrecondition("planEgoRoute: the route is shorter than 2 m");
   driveLane(lane, speedProfile(lane, params), params, &route);
+  route.odometry = driftedOdometry(route.poses, params);
+  return route;
+}
+
+core::Expected<EgoRoute> planTourRoute(const Town& town, const EgoParams& params,
+                                       std::uint64_t seed, int start, int starts,
+                                       double coverage) {
+  ORFIELD_RETURN_IF_ERROR(params.validate());
+  if (town.roads.empty()) return core::invalidArgument("planTourRoute: the town has no roads");
+  if (starts < 1 || start < 0 || start >= starts)
+    return core::invalidArgument("planTourRoute: start " + std::to_string(start) + " of " +
+                                 std::to_string(starts) + ": need 0 <= start < starts");
+  if (!(coverage > 0.0 && coverage <= 1.0))
+    return core::invalidArgument("planTourRoute: coverage must be in (0, 1]");
+  const DirectedRoads g = directedRoads(town);
+  std::mt19937_64 rng(seed ^ 0x9E3779B97F4A7C15ull);
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < g.adj.size(); ++i)
+    if (g.degree[i] >= 3) candidates.push_back(i);
+  if (candidates.empty()) return core::failedPrecondition("planTourRoute: no junction");
+  EgoRoute route;
+  route.legs = chooseTourLegs(g, town.roads.size(), candidates[rng() % candidates.size()],
+                              coverage);
+  if (route.legs.size() < 2) return core::failedPrecondition("planTourRoute: no tour");
+  // Start k of n: the same closed tour, begun k/n of its legs later.
+  const std::size_t offset = route.legs.size() * static_cast<std::size_t>(start) /
+                             static_cast<std::size_t>(starts);
+  std::rotate(route.legs.begin(), route.legs.begin() + static_cast<long>(offset), route.legs.end());
+  for (std::size_t i = 0; i + 1 < route.legs.size(); ++i) {
+    const RouteLeg &a = route.legs[i], &b = route.legs[i + 1];
+    route.has_u_turn = route.has_u_turn || (a.road == b.road && a.forward != b.forward);
+  }
+  route.lane_path = smoothLane(traceRightLane(town, &route), params);
+  if (route.lane_path.size() < 4)
+    return core::failedPrecondition("planTourRoute: the tour is shorter than 2 m");
+  driveLane(route.lane_path, speedProfile(route.lane_path, params), params, &route);
   route.odometry = driftedOdometry(route.poses, params);
   return route;
 }

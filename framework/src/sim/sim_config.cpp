@@ -11,11 +11,13 @@ core::Expected<SimConfig> simConfigFromYaml(const YAML::Node& root, const std::s
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (key == "town" || key == "lidar" || key == "ego" || key == "osm_noise" || key == "anchor" ||
-        key == "frames" || key == "seed" || key == "sequence") {
+        key == "frames" || key == "seed" || key == "sequence" || key == "vehicle" ||
+        key == "interventions") {
       continue;
     }
     return core::invalidArgument(origin + ": unknown key '" + key +
-                                 "' (town, lidar, ego, osm_noise, anchor, frames, seed, sequence)");
+                                 "' (town, lidar, ego, osm_noise, anchor, frames, seed, sequence, vehicle, "
+                                 "interventions)");
   }
   auto town = townParamsFromYaml(root["town"], origin);
   if (!town) return town.status();
@@ -26,6 +28,12 @@ core::Expected<SimConfig> simConfigFromYaml(const YAML::Node& root, const std::s
   auto ego = egoParamsFromYaml(root["ego"], origin);
   if (!ego) return ego.status();
   c.ego = *ego;
+  auto vehicle = VehicleParams::fromYaml(root["vehicle"], origin);
+  if (!vehicle) return vehicle.status();
+  c.vehicle = *vehicle;
+  auto interventions = InterventionParams::fromYaml(root["interventions"], origin);
+  if (!interventions) return interventions.status();
+  c.interventions = *interventions;
   auto noise = osmNoiseParamsFromYaml(root["osm_noise"], origin);
   if (!noise) return noise.status();
   c.osm_noise = *noise;

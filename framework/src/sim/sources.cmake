@@ -8,6 +8,9 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/recorder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/town_picture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scan_stats.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vehicle.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/intervention_monitor.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/closed_loop.cpp
 )
 find_package(embree 3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

@@ -189,6 +189,13 @@ bool Town::drivable(double x, double y) const {
   return l == label::kRoad || l == label::kParking;
 }
 
+bool Town::occupiedAt(double x, double y) const {
+  const int c = static_cast<int>(std::floor((x - raster_origin.x()) / params.ground_cell_m));
+  const int r = static_cast<int>(std::floor((y - raster_origin.y()) / params.ground_cell_m));
+  if (c < 0 || r < 0 || c >= raster_w || r >= raster_h) return false;
+  return occupied[static_cast<std::size_t>(r) * raster_w + c] != 0;
+}
+
 geo::RoadGraph Town::toRoadGraph(double anchor_lat, double anchor_lon) const {
   geo::RoadGraph g;
   g.anchor_lat_deg = anchor_lat;

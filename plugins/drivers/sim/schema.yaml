@@ -20,25 +20,35 @@ parameters:
   closed_loop:
     type: bool
     default: false
-    description: Drive the commanded trajectories (pure pursuit) instead of the planned route.
-  lookahead_m:
+    description: Drive the commanded trajectories (the sim config's vehicle, pure pursuit) instead of the planned route; a safety driver (interventions) resets failures.
+  route:
+    type: string
+    default: ego
+    enum: [ego, tour]
+    description: "ego: start -> (dead end) -> farthest junction; tour: a closed tour of the town (docs/closed-loop.md)."
+  start:
+    type: int
+    default: 0
+    min: 0
+    max: 99
+    description: Tour start k of `starts` (the same tour begun k/starts of its legs later).
+  starts:
+    type: int
+    default: 1
+    min: 1
+    max: 100
+    description: Starting positions the tour is divided into.
+  tour_coverage:
     type: double
-    default: 6.0
-    min: 1.0
-    max: 30.0
-    description: Pure-pursuit look-ahead distance [m].
-  wheelbase_m:
-    type: double
-    default: 2.7
-    min: 1.0
-    max: 6.0
-    description: Kinematic bicycle wheelbase [m].
-  max_steer_deg:
-    type: double
-    default: 35.0
-    min: 5.0
-    max: 60.0
-    description: Steering limit [deg].
+    default: 0.9
+    min: 0.05
+    max: 1.0
+    description: Share of the town's roads the tour drives.
+  map_frame:
+    type: string
+    default: first_pose
+    enum: [first_pose, town]
+    description: "first_pose: poses and route in the LiDAR frame of frame 0 (as replay); town: the town's ENU frame."
   ground_truth:
     type: bool
     default: true

@@ -1,3 +1,8 @@
 orfield_add_test(pipeline_test SOURCES atomic_file_test.cpp run_folder_test.cpp)
 orfield_add_test(ablation_test SOURCES ablation_test.cpp)
 orfield_add_test(robustness_test SOURCES robustness_test.cpp)
+orfield_add_test(drive_record_test SOURCES drive_record_test.cpp)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+orfield_add_test(drive_report_test SOURCES drive_report_test.cpp LINK opencv_core opencv_imgcodecs)
+target_include_directories(drive_report_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+orfield_add_test(drive_test SOURCES drive_test.cpp)

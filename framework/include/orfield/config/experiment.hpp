@@ -42,6 +42,7 @@ struct ORFIELD_API Experiment {
   std::vector<std::pair<std::string, std::string>> ablation;
   YAML::Node observation;  // `observation:` (observe::ObserverParams), validated; null = defaults
   YAML::Node evaluation;   // `evaluation:` (pipeline::EvaluationSettings), validated
+  YAML::Node drive;        // `drive:` (pipeline::DriveSettings, `orfield drive`), validated
 
   const PluginSpec* findField(const std::string& id) const;
   const PluginSpec* findPlanner(const std::string& id) const;

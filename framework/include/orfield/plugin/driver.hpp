@@ -15,8 +15,11 @@ class ORFIELD_API Driver : public PluginBase {
   // Fills *frame with the next frame; returns kEndOfData after the last one.
   virtual core::Status next(core::Frame* frame) = 0;
 
-  // Closed loop: the trajectory planned for the last frame (ego frame). Open-loop drivers keep
-  // this default and report kUnimplemented.
+  // Closed loop: the trajectory planned for the last frame (ego frame of that frame). When
+  // planned.stamps_s is not empty, its first entry is the time (the frames' clock) at which the
+  // plan becomes available, i.e. the frame's stamp plus the planning latency: until then the
+  // vehicle keeps following its previous plan. An empty trajectory stops the vehicle. Open-loop
+  // drivers keep this default and report kUnimplemented.
   virtual core::Status command(const core::Trajectory& planned);
 
   // Number of frames when known, -1 otherwise.

@@ -53,6 +53,14 @@ struct EgoRoute {
 ORFIELD_API core::Expected<EgoRoute> planEgoRoute(const Town& town, const EgoParams& params,
                                                   std::uint64_t seed);
 
+// A closed tour of the town for the closed-loop test: from a junction with >= 3 roads, to the
+// nearest road not yet driven and along it, until `coverage` of the roads are driven, then back
+// to the start (dead ends are driven in and out). Start `start` of `starts` begins the same tour
+// start/starts of its legs later. Driven in the right-hand lane like planEgoRoute.
+ORFIELD_API core::Expected<EgoRoute> planTourRoute(const Town& town, const EgoParams& params,
+                                                   std::uint64_t seed, int start = 0,
+                                                   int starts = 1, double coverage = 0.9);
+
 // The 3-D sensor pose of a vehicle pose: on the ground, tilted by the terrain, mounted higher.
 ORFIELD_API core::Pose3 sensorPose(const Town& town, const core::Pose2& vehicle,
                                    double mount_height_m);

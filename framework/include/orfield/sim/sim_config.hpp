@@ -1,5 +1,5 @@
 // SimConfig: one simulator configuration file (configs/sim/*.yaml): the town, the LiDAR, the ego
-// motion, the OSM noise, the ENU anchor (lat/lon in degrees), the frame count and the seed.
+// motion, the OSM noise, the closed-loop car and its interventions, the ENU anchor (lat/lon in degrees), the frame count and the seed.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +9,11 @@
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
 #include "orfield/sim/ego.hpp"
+#include "orfield/sim/intervention_monitor.hpp"
 #include "orfield/sim/lidar.hpp"
 #include "orfield/sim/osm_noise.hpp"
 #include "orfield/sim/town.hpp"
+#include "orfield/sim/vehicle.hpp"
 
 namespace orfield::sim {
 
@@ -20,6 +22,8 @@ struct SimConfig {
   LidarParams lidar;
   EgoParams ego;
   OsmNoiseParams osm_noise;
+  VehicleParams vehicle;            // the closed-loop car (sim driver, closed_loop: true)
+  InterventionParams interventions;  // when the closed-loop safety driver steps in
   double anchor_lat_deg = 49.0114;  // Karlsruhe, like KITTI
   double anchor_lon_deg = 8.4165;
   int frames = 200;
