@@ -191,16 +191,25 @@ class AuthorsTree {
     return size() - 1;
   }
 
-  // Neighbours (not the root) reached more cheaply through `id` are moved under it.
+  // Neighbours (not the root) reached more cheaply through `id` are moved under it; an ancestor
+  // of `id` never is (that would close a cycle, issue 16 item 1: edge values are >= 1e-6 per
+  // cell here, so only a broken objective could get there, but the subtree walk must end).
   void rewire(int id, const std::vector<int>& neighbours) {
     for (int nb : neighbours) {
       if (nb == 0 || nb == id || nb == nodes_[id].parent) continue;
       const double v = nodes_[id].value + cost_(nodes_[id].p, nodes_[nb].p);
-      if (v < nodes_[nb].value) reparent(nb, id, v);
+      if (v < nodes_[nb].value && !isAncestorOf(nb, id)) reparent(nb, id, v);
     }
   }
 
  private:
+  bool isAncestorOf(int ancestor, int n) const {
+    for (int k = n; k >= 0; k = nodes_[k].parent) {
+      if (k == ancestor) return true;
+    }
+    return false;
+  }
+
   void reparent(int id, int parent, double value) {
     auto& siblings = nodes_[nodes_[id].parent].children;
     siblings.erase(std::find(siblings.begin(), siblings.end(), id));
@@ -457,9 +466,15 @@ core::Status planAuthorsRrt(const plugin::PlanRequest& given, const AuthorsRrtPa
   }
   debug.iterations = grown.drawn;
   if (end.parent < 0) {
+    // Best effort (anytime): the straight line along the start heading to the circle when the
+    // objective allows it (inside the area), else the start alone.
+    const Rc ahead = start + key * core::GridGeometry::toCellDirection(request.start.heading());
+    result->path.points = {request.start.translation()};
+    if (cost(start, ahead) < kInf) result->path.points.push_back(g.fromCellCoords(ahead));
+    if (request.field) debug.energy = FieldEnergy(*request.field).path(result->path);
     debug.status = plugin::PlanStatus::kTimeout;
     debug.time_ms = clock.ms();
-    debug.note += "no end node could be reached";
+    debug.note += "no end node could be reached; best effort: straight ahead";
     return core::Status::ok();
   }
   std::vector<Eigen::Vector2d> reversed;

@@ -14,6 +14,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -201,6 +202,28 @@ void collectPath(ob::PlannerStatus status, const ob::ProblemDefinition& pdef, in
                 "), length " + std::to_string(result->path.lengthM()) + " m";
 }
 
+// Best effort when OMPL found nothing (the budget ran out first): the start and the farthest
+// point towards the target that the straight line from the start reaches through valid states
+// (checked every half cell), or the start alone when the first step is already blocked.
+void straightLineFallback(const ob::SpaceInformationPtr& si, const Eigen::Vector2d& start,
+                          const Eigen::Vector2d& target, double cell_m,
+                          orfield::plugin::PlanResult* result) {
+  const double length = (target - start).norm();
+  const int steps = std::clamp(static_cast<int>(std::ceil(length / (0.5 * cell_m))), 1, 100000);
+  ob::ScopedState<ob::RealVectorStateSpace> state(si->getStateSpace());
+  Eigen::Vector2d reached = start;
+  for (int i = 1; i <= steps; ++i) {
+    const Eigen::Vector2d p = start + (target - start) * (static_cast<double>(i) / steps);
+    state[0] = p.x(), state[1] = p.y();
+    if (!si->isValid(state.get())) break;
+    reached = p;
+  }
+  result->path.points = {start};
+  if (reached != start) result->path.points.push_back(reached);
+  result->debug.note += "; best effort: straight line towards the target, " +
+                        std::to_string((reached - start).norm()) + " m of it valid";
+}
+
 // The tree's edges, for pictures.
 void collectTree(const og::RRTstar& planner, const ob::SpaceInformationPtr& si,
                  orfield::plugin::PlanDebug* debug) {
@@ -284,6 +307,10 @@ class RrtStarPlanner : public orfield::plugin::Planner {
     debug.iterations = static_cast<int>(planner->numIterations());
     debug.status = toPlanStatus(status);
     collectPath(status, *pdef, params_.iterations, target, result);
+    if (result->path.empty() && status != ob::PlannerStatus::INVALID_START) {
+      straightLineFallback(si, request.start.translation(), target,
+                           free ? free->geometry().resolution_m : 0.16, result);
+    }
     if (request.field != nullptr && orfield::plan::validatePlanningField(request.field).isOk() &&
         !result->path.empty()) {
       debug.energy = orfield::plan::FieldEnergy(*request.field).path(result->path);

@@ -99,6 +99,30 @@ TEST(RrtStarPlugin, BothProfilesRespectTheTimeBudget) {
   }
 }
 
+// OMPL finds nothing in 1 us: the plan is still a best-effort path, the start and the part of
+// the straight line to the target that stays drivable (issue 16 item 10).
+TEST(RrtStarPlugin, OmplWithATinyBudgetGivesTheStraightLineItCanValidate) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner =
+      orfield_planner_test::loadPlanner(host, PLANNER_PLUGIN_DIR, "rrt_star", omplProfile());
+  ASSERT_TRUE(planner);
+  const auto obs = leftTurnObservation();
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  request.time_budget_ms = 1e-3;
+  orfield::plugin::PlanResult result;
+  ASSERT_TRUE(planner->plan(request, &result).isOk()) << result.debug.note;
+  ASSERT_FALSE(result.path.empty()) << result.debug.note;
+  EXPECT_EQ(result.path.points.front(), Eigen::Vector2d::Zero());
+  for (const auto& p : result.path.points) {
+    EXPECT_EQ(obs.free_space->at(kGeometry.cellOf(p)), 1) << p.transpose();
+  }
+  if (result.path.size() == 2) {
+    const Eigen::Vector2d d = result.path.points[1].normalized();
+    EXPECT_NEAR(d.dot(Eigen::Vector2d(12.0, 14.0).normalized()), 1.0, 1e-9) << "towards the target";
+  }
+}
+
 TEST(RrtStarPlugin, WithoutARouteWindowItSaysSo) {
   for (const char* profile : {"ompl", "authors_exact"}) {
     orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));

@@ -8,4 +8,7 @@ orfield_add_test(plan_unit_test SOURCES
   field_bezier_test.cpp
   field_rrt_star_test.cpp
   authors_rrt_test.cpp
+  rrt_tree_test.cpp
   plan_picture_test.cpp)
+# rrt_tree_test.cpp tests the own Field-RRT*'s private tree header.
+target_include_directories(plan_unit_test PRIVATE "${PROJECT_SOURCE_DIR}/framework/src/plan")

@@ -157,6 +157,35 @@ TEST(AuthorsRrt, ModularWithoutFreeSpaceSaysItSearchedEverywhere) {
   EXPECT_LT((result.path.points.back() - Eigen::Vector2d(10.0, 0.0)).norm(), 1.0);
 }
 
+// Any budget: the authors' planner (Field-RRT* and Modular) returns at once with a path, at
+// worst the start and the straight line ahead it can validate (issue 16 items 1 and 10).
+TEST(AuthorsRrt, ATinyBudgetReturnsABestEffortPath) {
+  const OrField field = orfield::plan::leftTurnField(kGeometry);
+  orfield::core::Observation obs;
+  obs.geometry = kGeometry;
+  obs.free_space = orfield::plan::leftTurnFreeSpace(kGeometry);
+  obs.route_window.points = {{0.0, 0.0}, {8.0, 0.0}, {12.0, 4.0}, {12.0, 14.0}};
+  for (const bool modular : {false, true}) {
+    for (const double yaw : {0.0, M_PI}) {
+      AuthorsRrtParams params =
+          modular ? orfield::plan::authorsModularParams() : AuthorsRrtParams{};
+      params.iterations = 1000000;
+      PlanRequest request;
+      request.field = &field;
+      request.observation = &obs;
+      request.start.yaw = yaw;
+      request.time_budget_ms = 1e-3;
+      PlanResult result;
+      ASSERT_TRUE(orfield::plan::planAuthorsRrt(request, params, &result).isOk());
+      EXPECT_LT(result.debug.time_ms, 50.0);
+      EXPECT_LT(result.debug.iterations, 100);
+      ASSERT_FALSE(result.path.empty())
+          << "modular " << modular << " yaw " << yaw << ": " << result.debug.note;
+      EXPECT_EQ(result.path.points.front(), Eigen::Vector2d::Zero());
+    }
+  }
+}
+
 TEST(AuthorsRrt, RefusesBadInputWithAReason) {
   const OrField field = orfield::plan::straightCorridorField(kGeometry);
   PlanRequest request;

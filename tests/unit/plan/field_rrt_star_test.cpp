@@ -90,6 +90,32 @@ TEST(FieldRrtStar, RespectsTheTimeBudget) {
   EXPECT_FALSE(result.path.empty());
 }
 
+// Any budget, any profile: the planner returns within the budget plus one check interval and
+// with a path (at worst straight ahead along the heading), also facing away from every target
+// the first checks reach (issue 16 items 1 and 10).
+TEST(FieldRrtStar, ATinyBudgetReturnsABestEffortPathForEveryProfile) {
+  const OrField field = orfield::plan::leftTurnField(kGeometry);
+  for (const char* profile : {"paper_kitti", "paper_campus", "authors_code"}) {
+    for (const double yaw : {0.0, M_PI}) {
+      auto params = orfield::plan::fieldRrtStarProfile(profile);
+      ASSERT_TRUE(params.hasValue());
+      params->iterations = 1000000;
+      params->root_cone_deg = 10.0;
+      PlanRequest request;
+      request.field = &field;
+      request.start.yaw = yaw;
+      request.time_budget_ms = 1e-3;
+      PlanResult result;
+      ASSERT_TRUE(orfield::plan::planFieldRrtStar(request, *params, &result).isOk()) << profile;
+      EXPECT_LT(result.debug.time_ms, 50.0) << profile;
+      EXPECT_LT(result.debug.iterations, 100) << profile;
+      ASSERT_GE(result.path.size(), 2u) << profile << " yaw " << yaw << ": " << result.debug.note;
+      EXPECT_EQ(result.path.points.front(), Eigen::Vector2d::Zero());
+      EXPECT_NEAR(result.debug.energy, orfield::plan::FieldEnergy(field).path(result.path), 1e-9);
+    }
+  }
+}
+
 TEST(FieldRrtStar, FirstEdgeStaysWithinTheHeadingCone) {
   const OrField field = orfield::plan::straightCorridorField(kGeometry);
   PlanRequest request;
