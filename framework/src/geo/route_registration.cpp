@@ -9,6 +9,9 @@
 namespace orfield::geo {
 namespace {
 
+// Most offsets one clock search may try (at 1 s steps, 28 h of GPS track beyond the sequence).
+constexpr double kMaxOffsetSteps = 1e5;
+
 struct Pair {
   Eigen::Vector2d a;  // GPS, ENU
   Eigen::Vector2d b;  // pose
@@ -182,6 +185,30 @@ Fit refineCrossTrack(const std::vector<double>& gt, const std::vector<Eigen::Vec
   return out;
 }
 
+// The time-offset searches step over the overlap of the two clocks: a far-off timestamp (one
+// GPS sample or pose time years away) makes that range input-sized. Refused past a bound, with
+// the widest gap between GPS samples named (usually the culprit).
+core::Status checkSearchSize(const std::vector<double>& gt, const std::vector<double>& times_s,
+                             double lo, double hi, const RegistrationParams& params) {
+  const double coarse = (hi - lo) / params.coarse_step_s;
+  const double fine = 4.0 * params.coarse_step_s / params.fine_step_s;
+  if (std::isfinite(coarse) && coarse <= kMaxOffsetSteps && fine <= kMaxOffsetSteps) {
+    return core::Status::ok();
+  }
+  std::size_t gap = 1;
+  for (std::size_t i = 1; i < gt.size(); ++i) {
+    if (gt[i] - gt[i - 1] > gt[gap] - gt[gap - 1]) gap = i;
+  }
+  return core::invalidArgument(
+      "the clock-offset search would try " + std::to_string(std::max(coarse, fine)) +
+      " offsets (limit " + std::to_string(static_cast<long>(kMaxOffsetSteps)) +
+      "): GPS track spans " + std::to_string(gt.back() - gt.front()) + " s, poses " +
+      std::to_string(times_s.back() - times_s.front()) + " s; the widest gap is " +
+      std::to_string(gt[gap] - gt[gap - 1]) + " s before GPS sample " + std::to_string(gap) +
+      " (time " + std::to_string(gt[gap]) + " s): remove far-off timestamps, or raise " +
+      "coarse_step_s / fine_step_s");
+}
+
 }  // namespace
 
 core::Status RegistrationParams::validate() const {
@@ -244,10 +271,15 @@ core::Expected<RegistrationResult> registerRoute(const std::vector<io::GpsSample
   const double seq_span = times_s.back() - times_s.front();
   // Offsets that keep most of the sequence inside the track (10 % may hang over either end).
   const double lo = -0.1 * seq_span, hi = std::max(lo, gps_span - 0.9 * seq_span);
+  ORFIELD_RETURN_IF_ERROR(checkSearchSize(gt, times_s, lo, hi, params));
   Aligner aligner(gt, gxy, poses, times_s);
   Fit best;
   double best_offset = 0.0;
-  for (double off = lo; off <= hi + 1e-9; off += params.coarse_step_s) {
+  // Both searches also count their steps: `off += step` stops moving once |off| dwarfs the step.
+  const auto coarse_steps = static_cast<std::size_t>((hi - lo) / params.coarse_step_s) + 1;
+  std::size_t step = 0;
+  for (double off = lo; off <= hi + 1e-9 && step <= coarse_steps;
+       off += params.coarse_step_s, ++step) {
     Fit f = aligner.fit(off, params.coarse_stride, params.inlier_factor);
     if (f.matched > 0 && f.median < best.median) {
       best = f;
@@ -264,8 +296,12 @@ core::Expected<RegistrationResult> registerRoute(const std::vector<io::GpsSample
   const double centre = best_offset;
   const double time_matched_median = best.median;
   Fit chosen = crossTrack(gt, gxy, poses, times_s, best_offset, best.t, params.window_s);
-  for (double off = centre - 2 * params.coarse_step_s; off <= centre + 2 * params.coarse_step_s;
-       off += params.fine_step_s) {
+  const auto fine_steps =
+      static_cast<std::size_t>(4 * params.coarse_step_s / params.fine_step_s) + 1;
+  step = 0;
+  for (double off = centre - 2 * params.coarse_step_s;
+       off <= centre + 2 * params.coarse_step_s && step <= fine_steps;
+       off += params.fine_step_s, ++step) {
     Fit f = aligner.fit(off, 2, params.inlier_factor, params.keep_fraction);
     if (f.matched * 4 < poses.size()) continue;
     Fit c = crossTrack(gt, gxy, poses, times_s, off, f.t, params.window_s);

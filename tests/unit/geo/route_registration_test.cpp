@@ -2,6 +2,7 @@
 // KITTI 08 (kitti_08.csv + kitti_08_hmi.csv against poses.txt) with median residual < 1.5 m.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
 
 #include "orfield/geo/enu.hpp"
@@ -69,6 +70,37 @@ TEST(RouteRegistration, RejectsARouteFileGivenAsTheTrack) {
   auto r = orfield::geo::registerRoute(zeros, zeros, poses, times);
   ASSERT_FALSE(r);
   EXPECT_NE(r.status().message().find("does not increase"), std::string::npos);
+}
+
+// One GPS timestamp years away (1e9 s, or 1e17 s where 1 s steps no longer move the offset)
+// made the coarse clock search run for ever (issue 16 item 6): now an error at once, naming the
+// gap and the sample.
+TEST(RouteRegistration, AFarOffTimestampIsRefusedAtOnceNamingTheSample) {
+  std::vector<Pose3> poses(200, Pose3::Identity());
+  std::vector<double> times(200);
+  for (int i = 0; i < 200; ++i) {
+    times[i] = 0.1 * i;
+    poses[i].translation() << 10.0 * times[i], 0.0, 0.0;
+  }
+  auto enu = orfield::geo::LocalEnu::create(48.98, 8.39);
+  ASSERT_TRUE(enu);
+  for (const double far : {1e9, 1e17}) {
+    std::vector<orfield::io::GpsSample> track;
+    for (int k = 0; k < 30; ++k) {
+      const Eigen::Vector3d lla = enu->reverse(10.0 * k, 0.0);
+      track.push_back({1.3e9 + k, lla.x(), lla.y(), 0.0});
+    }
+    track.back().time_s = 1.3e9 + far;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = orfield::geo::registerRoute(track, track, poses, times);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(s, 1.0) << far;
+    ASSERT_FALSE(r) << far;
+    EXPECT_EQ(r.status().code(), orfield::core::StatusCode::kInvalidArgument);
+    EXPECT_NE(r.status().message().find("before GPS sample 29"), std::string::npos)
+        << r.status().message();
+    EXPECT_NE(r.status().message().find("limit 100000"), std::string::npos) << r.status().message();
+  }
 }
 
 TEST(RouteRegistrationRealData, Kitti08TrackRegistersWithMedianResidualUnder1_5m) {
