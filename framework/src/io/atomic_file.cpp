@@ -28,9 +28,10 @@ core::Status writeFileAtomic(const std::filesystem::path& file, std::string_view
   }
   std::filesystem::rename(tmp, file, ec);
   if (ec) {
+    // The rename's reason, before the clean-up's error code overwrites it ("Success").
+    const std::string why = ec.message();
     std::filesystem::remove(tmp, ec);
-    return core::ioError("cannot rename " + tmp.string() + " to " + file.string() + ": " +
-                         ec.message());
+    return core::ioError("cannot rename " + tmp.string() + " to " + file.string() + ": " + why);
   }
   return core::Status::ok();
 }
