@@ -97,15 +97,16 @@ std::filesystem::path KittiSequence::labelPath(std::size_t index) const {
   return numbered(dir_ / "labels", index, ".label");
 }
 
-core::Expected<core::PointCloud> KittiSequence::readScan(std::size_t index) const {
+core::Expected<core::PointCloud> KittiSequence::readScan(std::size_t index,
+                                                         ScanReadStats* stats) const {
   if (index >= scan_count_) {
     return core::Status(core::StatusCode::kOutOfRange, "frame " + std::to_string(index) +
                                                            " has no scan in " +
                                                            (dir_ / "velodyne").string() + " (" +
                                                            std::to_string(scan_count_) + " scans)");
   }
-  if (label_count_ > 0) return readScanWithLabels(scanPath(index), labelPath(index));
-  return readVelodyneBin(scanPath(index));
+  if (label_count_ > 0) return readScanWithLabels(scanPath(index), labelPath(index), stats);
+  return readVelodyneBin(scanPath(index), stats);
 }
 
 }  // namespace orfield::io

@@ -38,36 +38,53 @@ struct Binner {
         zmax(static_cast<float>(p.z_max_m)),
         inv_dz(1.0f / static_cast<float>(p.z_max_m - p.z_min_m)),
         rows(p.geometry.rows),
-        cols(p.geometry.cols) {}
+        cols(p.geometry.cols),
+        frows(static_cast<float>(p.geometry.rows)),
+        fcols(static_cast<float>(p.geometry.cols)) {}
 
   int operator()(const core::PointXYZI& pt, float* h) const {
     const float z = pt.z + lift;
     if (!(z >= zmin && z <= zmax)) return -1;  // also rejects NaN
     const float r = (front - pt.x) * inv_res;
     const float c = (left - pt.y) * inv_res;
-    if (!(r >= 0.f && c >= 0.f)) return -1;
+    // Compared as floats before the cast: a point at 1e30 m or inf (and NaN) never reaches the
+    // float-to-int conversion, which is undefined out of int's range.
+    if (!(r >= 0.f && c >= 0.f && r < frows && c < fcols)) return -1;
     const int ri = static_cast<int>(r), ci = static_cast<int>(c);
-    if (ri >= rows || ci >= cols) return -1;
     *h = (z - zmin) * inv_dz;
     return ri * cols + ci;
   }
 
   float inv_res, front, left, lift, zmin, zmax, inv_dz;
   int rows, cols;
+  float frows, fcols;
 };
+
+bool finitePoint(const core::PointXYZI& pt) {
+  return std::isfinite(pt.x) && std::isfinite(pt.y) && std::isfinite(pt.z) &&
+         std::isfinite(pt.intensity);
+}
 
 }  // namespace
 
-BevGrid rasterizeBev(const core::PointCloud& cloud, const BevParams& params) {
+BevGrid rasterizeBev(const core::PointCloud& cloud, const BevParams& params, BevDrops* drops) {
   BevGrid bev(params.geometry, {0.f, 0.f, 0.f});
   const std::size_t n = params.geometry.cellCount();
   std::vector<std::uint32_t> count(n, 0);
   auto* out = bev.data();
   const Binner bin(params);
+  BevDrops local;
   for (const core::PointXYZI& pt : cloud.points) {
+    if (!finitePoint(pt)) {
+      ++local.non_finite;
+      continue;
+    }
     float h = 0.f;
     const int k = bin(pt, &h);
-    if (k < 0) continue;
+    if (k < 0) {
+      ++local.outside;
+      continue;
+    }
     ++count[k];
     out[k][0] += pt.intensity;
     if (h > out[k][1]) out[k][1] = h;
@@ -79,6 +96,7 @@ BevGrid rasterizeBev(const core::PointCloud& cloud, const BevParams& params) {
     out[k][0] /= static_cast<float>(c);
     out[k][2] = std::min(1.0f, std::log(static_cast<float>(c) + 1.0f) * inv_log_sat);
   }
+  if (drops) *drops = local;
   return bev;
 }
 

@@ -41,6 +41,7 @@ class ReplayDriver : public orfield::plugin::Driver {
  public:
   Status configure(const orfield::plugin::PluginContext& context) override {
     const YAML::Node& p = context.params;
+    logger_ = context.logger;
     params_.root = p["root"] ? p["root"].as<std::string>() : std::string();
     params_.sequence = p["sequence"].as<std::string>();
     params_.start_frame = p["start_frame"].as<int>();
@@ -80,9 +81,20 @@ class ReplayDriver : public orfield::plugin::Driver {
     frame->route = route_;
     frame->cloud = {};
     if (seq_->hasScans() && i < scanCount()) {
-      auto cloud = seq_->readScan(i);
+      orfield::io::ScanReadStats stats;
+      auto cloud = seq_->readScan(i, &stats);
       if (!cloud) return cloud.status().withContext("replay frame " + std::to_string(i));
       frame->cloud = std::move(*cloud);
+      if (stats.dropped_nonfinite > 0) {
+        dropped_nonfinite_ += stats.dropped_nonfinite;
+        if (logger_) {
+          logger_->warn(
+              "replay frame {}: dropped {} of {} points with a NaN or inf value ({} so "
+              "far) in {}",
+              i, stats.dropped_nonfinite, stats.points_in_file, dropped_nonfinite_,
+              seq_->scanPath(i).string());
+        }
+      }
     }
     frame->ground_truth.reset();
     if (params_.ground_truth) {
@@ -145,6 +157,8 @@ class ReplayDriver : public orfield::plugin::Driver {
   }
 
   Params params_;
+  std::shared_ptr<spdlog::logger> logger_;
+  std::size_t dropped_nonfinite_ = 0;  // non-finite points removed from the streamed scans
   std::unique_ptr<orfield::io::KittiSequence> seq_;
   std::shared_ptr<const orfield::core::Path> route_;
   std::size_t next_ = 0;

@@ -4,6 +4,9 @@
 
 #include <fstream>
 #include <random>
+#include <sstream>
+
+#include <spdlog/sinks/ostream_sink.h>
 
 #include "orfield/io/kitti_scan.hpp"
 #include "orfield/io/kitti_sequence.hpp"
@@ -20,7 +23,7 @@ struct Loaded {
       orfield::core::internalError("not loaded")};
 };
 
-Loaded load(const YAML::Node& params) {
+Loaded load(const YAML::Node& params, std::shared_ptr<spdlog::logger> logger = nullptr) {
   Loaded l;
   l.host = std::make_unique<orfield::plugin::PluginHost>(
       orfield::log::makeLogger("test", spdlog::level::warn));
@@ -33,6 +36,7 @@ Loaded load(const YAML::Node& params) {
   for (const auto& kv : params) merged[kv.first.as<std::string>()] = kv.second;
   orfield::plugin::PluginContext ctx;
   ctx.params = merged;
+  ctx.logger = std::move(logger);
   l.driver = l.host->createDriver("replay", ctx);
   return l;
 }
@@ -99,6 +103,34 @@ TEST(ReplayDriver, StreamsFramesWithPosesScansAndTheDrivenFuture) {
   while (d.next(&f).isOk()) ++n;
   EXPECT_EQ(n, 12);
   EXPECT_EQ(d.next(&f).code(), orfield::core::StatusCode::kEndOfData);
+  std::filesystem::remove_all(root);
+}
+
+// Non-finite points the reader removes are counted in the log, per frame and in total (issue 16
+// item 9: they went silently).
+TEST(ReplayDriver, DroppedNonFinitePointsAreCountedInTheLog) {
+  const auto root = writeSequence(3, true);
+  orfield::core::PointCloud bad;
+  bad.points = {{5.f, 0.f, -1.7f, 0.2f}, {NAN, 0.f, 0.f, 0.f}, {0.f, INFINITY, 0.f, 0.f}};
+  std::ofstream(root / "sequences/05/velodyne/000001.bin", std::ios::binary)
+      << orfield::io::encodeVelodyneBin(bad);
+  std::ostringstream log;
+  auto logger = std::make_shared<spdlog::logger>(
+      "replay", std::make_shared<spdlog::sinks::ostream_sink_mt>(log));
+  YAML::Node p;
+  p["root"] = root.string();
+  p["sequence"] = "05";
+  auto l = load(p, logger);
+  ASSERT_TRUE(l.driver) << l.driver.status().message();
+  orfield::core::Frame f;
+  ASSERT_TRUE(l.driver.value()->next(&f).isOk());
+  EXPECT_EQ(log.str(), "") << "frame 0 is clean";
+  ASSERT_TRUE(l.driver.value()->next(&f).isOk());
+  EXPECT_EQ(f.cloud.size(), 1u);
+  logger->flush();
+  EXPECT_NE(log.str().find("replay frame 1: dropped 2 of 3 points with a NaN or inf value"),
+            std::string::npos)
+      << log.str();
   std::filesystem::remove_all(root);
 }
 

@@ -42,6 +42,26 @@ TEST(BevRaster, DropsPointsOutsideTheGridAndTheHeightWindowAndSaturatesDensity) 
   EXPECT_FLOAT_EQ(bev.at(p.geometry.egoCell())[2], 0.0f);
 }
 
+// Far-off and non-finite points are dropped and counted; before, x = -1e30 went through an
+// out-of-range float-to-int cast and landed in the grid (issue 16 item 9).
+TEST(BevRaster, FarAndNonFinitePointsAreDroppedAndCounted) {
+  BevParams p;
+  orfield::core::PointCloud cloud;
+  cloud.points = {{-1e30f, 0.f, -1.73f, 1.f},    {1e30f, 0.f, -1.73f, 1.f},
+                  {0.f, -1e30f, -1.73f, 1.f},    {0.f, 1e30f, -1.73f, 1.f},
+                  {-INFINITY, 0.f, -1.73f, 1.f}, {0.f, INFINITY, -1.73f, 1.f},
+                  {0.f, 0.f, NAN, 1.f},          {0.f, 0.f, -1.73f, NAN},
+                  {-31.99f, 31.99f, -1.73f, 1.f}};  // the last row, first col: kept
+  orfield::observe::BevDrops drops;
+  const auto bev = rasterizeBev(cloud, p, &drops);
+  EXPECT_EQ(drops.non_finite, 4u);
+  EXPECT_EQ(drops.outside, 4u);
+  int occupied = 0;
+  for (const auto& v : bev.values()) occupied += v[2] > 0.f;
+  EXPECT_EQ(occupied, 1);
+  EXPECT_GT(bev.at({399, 0})[2], 0.f);
+}
+
 TEST(BevRaster, HonoursAnotherGeometry) {
   BevParams p;
   p.geometry = orfield::core::GridGeometry::centred(0.16, 224, 224);  // the campus grid

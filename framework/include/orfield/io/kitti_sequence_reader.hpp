@@ -14,6 +14,7 @@
 #include "orfield/core/point_cloud.hpp"
 #include "orfield/core/pose.hpp"
 #include "orfield/export.hpp"
+#include "orfield/io/kitti_scan.hpp"
 #include "orfield/io/kitti_sequence.hpp"
 
 namespace orfield::io {
@@ -36,8 +37,10 @@ class ORFIELD_API KittiSequence {
 
   std::filesystem::path scanPath(std::size_t index) const;
   std::filesystem::path labelPath(std::size_t index) const;
-  // The scan of frame `index` (with labels when the sequence has them).
-  core::Expected<core::PointCloud> readScan(std::size_t index) const;
+  // The scan of frame `index` (with labels when the sequence has them); non-finite points are
+  // removed and counted in *stats when given.
+  core::Expected<core::PointCloud> readScan(std::size_t index,
+                                            ScanReadStats* stats = nullptr) const;
 
  private:
   std::filesystem::path dir_;

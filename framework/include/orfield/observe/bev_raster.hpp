@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "orfield/core/grid.hpp"
@@ -26,9 +27,17 @@ struct ORFIELD_API BevParams {
   core::Status validate() const;
 };
 
-// Mean intensity, max normalised height and density per cell. Points outside the grid or the
-// height window are dropped; empty cells are all zero.
-ORFIELD_API BevGrid rasterizeBev(const core::PointCloud& cloud, const BevParams& params);
+// Points rasterizeBev() left out.
+struct BevDrops {
+  std::size_t non_finite = 0;  // a NaN or inf coordinate or intensity
+  std::size_t outside = 0;     // outside the grid or the height window
+};
+
+// Mean intensity, max normalised height and density per cell. Non-finite points and points
+// outside the grid or the height window are dropped (and counted in *drops when given); empty
+// cells are all zero.
+ORFIELD_API BevGrid rasterizeBev(const core::PointCloud& cloud, const BevParams& params,
+                                 BevDrops* drops = nullptr);
 
 // Per-cell semantic class (lower 16 bits of the label) of the highest point in the window;
 // 0 where there is no point. The cloud must carry labels (else the grid is all zero).
