@@ -103,8 +103,10 @@ std::vector<std::size_t> dtwAlign(const core::Path& trajectory, const core::Path
   const std::size_t n = trajectory.size(), m = route.size();
   std::vector<std::size_t> out;
   if (n == 0 || m == 0) return out;
-  // Cumulative cost row by row; the step taken into every cell is kept for the back-trace.
-  std::vector<std::uint8_t> step(n * m, 0);  // 0 diagonal, 1 from above (i-1), 2 from left (j-1)
+  // Cumulative cost row by row; the step taken into every cell is kept for the back-trace, two
+  // bits a cell (a quarter of a byte per cell: 0 diagonal, 1 from above (i-1), 2 from left (j-1)).
+  std::vector<std::uint8_t> step((n * m + 3) / 4, 0);
+  auto stepAt = [&](std::size_t k) -> std::uint8_t { return (step[k / 4] >> (2 * (k % 4))) & 3u; };
   std::vector<double> prev(m), cur(m);
   const double inf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
@@ -122,7 +124,8 @@ std::vector<std::size_t> dtwAlign(const core::Path& trajectory, const core::Path
       if (up < b) b = up, s = 1;
       if (left < b) b = left, s = 2;
       cur[j] = c + b;
-      step[i * m + j] = s;
+      const std::size_t k = i * m + j;
+      step[k / 4] = static_cast<std::uint8_t>(step[k / 4] | (s << (2 * (k % 4))));
     }
     std::swap(prev, cur);
   }
@@ -133,7 +136,7 @@ std::vector<std::size_t> dtwAlign(const core::Path& trajectory, const core::Path
     const double d = (trajectory.points[i] - route.points[j]).norm();
     if (d < best[i]) best[i] = d, out[i] = j;
     if (i == 0 && j == 0) break;
-    const std::uint8_t s = (i == 0) ? 2 : (j == 0) ? 1 : step[i * m + j];
+    const std::uint8_t s = (i == 0) ? 2 : (j == 0) ? 1 : stepAt(i * m + j);
     if (s == 0) {
       --i, --j;
     } else if (s == 1) {
