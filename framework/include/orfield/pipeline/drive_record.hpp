@@ -25,7 +25,7 @@ inline constexpr std::array<double, 4> kDriveCoverageRadiiM = {2.0, 3.0, 4.0, 5.
 inline constexpr std::array<const char*, 4> kInterventionCauses = {"off_road", "collision",
                                                                    "off_route", "no_progress"};
 
-struct DriveRecord {
+struct ORFIELD_API DriveRecord {
   std::string method, field, planner;  // method = Experiment::methodName(field, planner)
   int pair = 0;                        // index of the method in the drive config
   std::string scene;                   // scene id of the drive config
