@@ -32,7 +32,8 @@ void addOptions(CLI::App* cmd, DriveArgs* args) {
                   "Simulated seconds per drive (overrides drive.time_limit_s)");
   cmd->add_option("--realtime-factor", args->realtime_factor,
                   "Simulated compute time = measured x factor (0: compute time not counted)");
-  cmd->add_option("--shard", args->shard, "Run shard I of N of the drives; join with orfield merge");
+  cmd->add_option("--shard", args->shard,
+                  "Run shard I of N of the drives; join with orfield merge");
   cmd->add_flag("--no-progress", args->no_progress, "No progress line on stderr");
   cmd->footer(
       "Examples:\n"

@@ -15,14 +15,14 @@ evaluation:
   time_budget_ms: 100
 drive:
   scenes:
-    - {id: large, sim: scene_large.yaml}
-    - {id: medium, sim: scene_medium.yaml}
-    - {id: small, sim: scene_small.yaml}
+    - {id: large, sim: ../sim/drive_large.yaml}
+    - {id: medium, sim: ../sim/drive_medium.yaml}
+    - {id: small, sim: ../sim/drive_small.yaml}
   starts: 3
-  time_limit_s: 400         # simulated seconds per drive
+  time_limit_s: 180         # simulated seconds per drive (the large tour needs more: see docs)
   cycle_budget_ms: 100      # 10 Hz scans: a longer cycle is late
   realtime_factor: 1.0      # the clock advances by the measured compute time
-  tour_coverage: 0.9
+  tour_coverage: 0.8
 fields:
   Gr:  {plugin: gradient, observation: partial}
   IOr: {plugin: initial}

@@ -18,6 +18,9 @@ add_test(NAME cli.ablate_writes_results_and_resumes
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ablate "${_cli}")
 add_test(NAME cli.ablate_rejects_bad_input_with_clear_errors
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" ablate_bad_input "${_cli}")
+add_test(NAME cli.drive_smoke_writes_the_report_and_resumes
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" drive_smoke "${_cli}")
+set_tests_properties(cli.drive_smoke_writes_the_report_and_resumes PROPERTIES TIMEOUT 300)
 add_test(NAME build.no_march_native_in_compile_commands
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" no_march_native
                  "${PROJECT_BINARY_DIR}/compile_commands.json")
@@ -27,4 +30,5 @@ set_tests_properties(
   cli.config_validate_rejects_a_repeated_key_naming_both_lines
   cli.run_writes_a_run_folder cli.help_shows_worked_examples build.no_march_native_in_compile_commands
   cli.ablate_writes_results_and_resumes cli.ablate_rejects_bad_input_with_clear_errors
+  cli.drive_smoke_writes_the_report_and_resumes
   PROPERTIES WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

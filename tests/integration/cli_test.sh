@@ -56,7 +56,7 @@ case "$case_name" in
     expect "$(cat "$tmp/runs/latest/results.csv")" "planner,Straight,template,exact_solution,41,20"
     ;;
   help)
-    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run" "ablate" "merge" "route-error"; do
+    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run" "ablate" "merge" "route-error" "drive"; do
       # shellcheck disable=SC2086
       out=$("$cli" $sub --help) || fail "--help of '$sub' exited $?"
       expect "$out" "Examples:"
@@ -88,6 +88,24 @@ case "$case_name" in
     expect "$out" "--frames '5:2'"
     out=$("$cli" merge "$tmp" --out "$tmp/m" 2>&1) && fail "merging a non-run folder must fail"
     expect "$out" "run.json: missing"
+    ;;
+  drive_smoke)
+    # The online test's smoke version: the small town, two methods, 20 simulated seconds each.
+    out=$("$cli" drive configs/drive/smoke.yaml --time-limit 20 --out "$tmp/drive" --no-progress \
+          --log-level warn) || fail "drive exited $?"
+    expect "$out" "drives: 2 run, 0 resumed, 0 failed, 2 in the folder"
+    for f in drive.csv drive.jsonl summary.md coverage_small.png map_small.png config.yaml run.json; do
+      [ -s "$tmp/drive/$f" ] || fail "missing $f in the drive folder"
+    done
+    [ "$(wc -l < "$tmp/drive/drive.csv")" -eq 3 ] || fail "expected 2 drives in drive.csv"
+    expect "$(head -1 "$tmp/drive/drive.csv")" "method,scene,start,status,end,distance_m"
+    expect "$(cat "$tmp/drive/summary.md")" "IOr/Bez"
+    # Again with the same --out: both drives are resumed, none repeated.
+    out=$("$cli" drive configs/drive/smoke.yaml --time-limit 20 --out "$tmp/drive" --no-progress \
+          --log-level warn) || fail "resume exited $?"
+    expect "$out" "drives: 0 run, 2 resumed, 0 failed, 2 in the folder"
+    # The recorded config re-runs from another folder (absolute scene paths).
+    (cd "$tmp" && "$cli" config validate "$tmp/drive/config.yaml" >/dev/null) || fail "config.yaml does not validate elsewhere"
     ;;
   no_march_native)
     [ -f "$cli" ] || fail "no $cli"

@@ -88,7 +88,7 @@ std::optional<std::size_t> CausalRouteLocaliser::update(const core::Path& route_
   for (std::size_t i = begin; i < r.size(); ++i) {
     if (i > begin) advanced += (r[i] - r[i - 1]).norm();
     // The first localisation searches the whole route; later ones only a stretch ahead.
-    if (last_ && advanced > params_.max_advance_m) break;
+    if ((last_ || params_.first_match_at_start) && advanced > params_.max_advance_m) break;
     const double d = (r[i] - p).norm();
     if (d >= best || d > params_.max_offset_m) continue;
     if (routeDirection(r, i).dot(h) < cos_gate) continue;

@@ -108,7 +108,6 @@ struct DriveTally {
 
   void add(const core::DriveReport& r) {
     if (!reference) reference = r.reference;
-    std::size_t e = 0;
     for (const core::Pose2& p : r.driven) {
       const Eigen::Vector2d q = p.translation();
       if (!driven.empty() && std::isfinite(driven.points.back().x())) {
@@ -121,7 +120,7 @@ struct DriveTally {
       }
       driven.points.push_back(q);
     }
-    for (; e < r.interventions.size(); ++e) events.push_back(r.interventions[e]);
+    events.insert(events.end(), r.interventions.begin(), r.interventions.end());
     cross_track.push_back(r.cross_track_m);
   }
 };
@@ -250,12 +249,14 @@ class DriveLoop {
     rec->cycles = static_cast<int>(cycles.ms.size());
     rec->late_cycles = cycles.late;
     rec->cycle_median_ms = median(cycles.ms);
-    rec->cycle_max_ms = cycles.ms.empty() ? 0.0 : *std::max_element(cycles.ms.begin(), cycles.ms.end());
+    rec->cycle_max_ms =
+        cycles.ms.empty() ? 0.0 : *std::max_element(cycles.ms.begin(), cycles.ms.end());
     if (!tally.cross_track.empty()) {
       double sum = 0.0;
       for (double c : tally.cross_track) sum += c;
       rec->cross_track_mean_m = sum / static_cast<double>(tally.cross_track.size());
-      rec->cross_track_max_m = *std::max_element(tally.cross_track.begin(), tally.cross_track.end());
+      rec->cross_track_max_m =
+          *std::max_element(tally.cross_track.begin(), tally.cross_track.end());
     }
     if (cycles.plan_failures > 0)
       rec->message = std::to_string(cycles.plan_failures) + " cycles without a plan";
@@ -270,7 +271,8 @@ class DriveLoop {
     auto curve = eval::coverageCurve(kept.value(), tally.driven);
     if (!curve || curve->size() != 31) return;
     rec->coverage_curve = curve.value();
-    for (std::size_t k = 0; k < kDriveCoverageRadiiM.size(); ++k) rec->coverage[k] = curve->at(10 * k);
+    for (std::size_t k = 0; k < kDriveCoverageRadiiM.size(); ++k)
+      rec->coverage[k] = curve->at(10 * k);
   }
 
   // A point every `step_m` of travel (NaN breaks kept).
@@ -416,7 +418,14 @@ core::Expected<DriveSummary> runDrive(const config::Experiment& experiment,
                                       const std::shared_ptr<spdlog::logger>& logger) {
   auto settings = driveSettingsOf(experiment, options);
   if (!settings) return settings.status();
-  auto setup = RunSetup::create(experiment, host, options.only, logger);
+  // Online: the route is localised from the past only, and each drive starts at its route's start
+  // (a closed tour passes its start again later).
+  auto setup =
+      RunSetup::create(experiment, host, options.only, logger, [](observe::ObserverParams* p) {
+        p->route_alignment = observe::RouteAlignment::kCausal;
+        p->route.first_match_at_start = true;
+        return core::Status::ok();
+      });
   if (!setup) return setup.status();
   auto units = listUnits(setup.value(), settings.value(), options, settings->starts);
   if (!units) return units.status();
@@ -453,8 +462,8 @@ core::Expected<int> mergeDriveRuns(const std::vector<fs::path>& dirs, const fs::
     auto read = readDriveRecords(dir / "drive.jsonl");
     if (!read) return read.status();
     if (read->dropped_lines > 0)
-      logger->warn("merge: {}: {} unreadable lines dropped (resume that shard first)",
-                   dir.string(), read->dropped_lines);
+      logger->warn("merge: {}: {} unreadable lines dropped (resume that shard first)", dir.string(),
+                   read->dropped_lines);
     records.insert(records.end(), read->records.begin(), read->records.end());
   }
   sortDriveRecords(&records);
@@ -471,8 +480,8 @@ core::Expected<int> mergeDriveRuns(const std::vector<fs::path>& dirs, const fs::
     auto settings = DriveSettings::fromYaml(root["drive"], dirs.front());
     if (!settings) return settings.status().withContext(config.string());
     const long long seed = root["driver"]["seed"] ? root["driver"]["seed"].as<long long>() : -1;
-    ORFIELD_RETURN_IF_ERROR(writeReport(out_dir, info->name, info->pairs, settings.value(), seed,
-                                        records));
+    ORFIELD_RETURN_IF_ERROR(
+        writeReport(out_dir, info->name, info->pairs, settings.value(), seed, records));
   } catch (const YAML::Exception& e) {
     return core::parseError(config.string() + ": " + e.what());
   }

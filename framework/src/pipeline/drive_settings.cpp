@@ -24,7 +24,7 @@ core::Status readScenes(const YAML::Node& node, const fs::path& base_dir,
     if (!ids.insert(scene.id).second)
       return core::invalidArgument("drive.scenes: scene id '" + scene.id + "' appears twice");
     if (scene.sim_config.is_relative()) scene.sim_config = base_dir / scene.sim_config;
-    scene.sim_config = scene.sim_config.lexically_normal();
+    scene.sim_config = fs::absolute(scene.sim_config).lexically_normal();
     if (!fs::exists(scene.sim_config))
       return core::notFound("drive.scenes." + scene.id + ".sim: " + scene.sim_config.string() +
                             " does not exist");

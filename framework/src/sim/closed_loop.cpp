@@ -18,7 +18,8 @@ void ClosedLoopDrive::command(const core::Path& plan_ego, const core::Pose2& pla
                               double available_s) {
   core::Path plan_map;
   plan_map.points.reserve(plan_ego.size());
-  for (const Eigen::Vector2d& p : plan_ego.points) plan_map.points.push_back(planned_from.transform(p));
+  for (const Eigen::Vector2d& p : plan_ego.points)
+    plan_map.points.push_back(planned_from.transform(p));
   vehicle_.schedulePlan(std::move(plan_map), available_s);
 }
 

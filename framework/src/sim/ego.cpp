@@ -342,8 +342,7 @@ core::Expected<EgoRoute> planEgoRoute(const Town& town, const EgoParams& params,
 }
 
 core::Expected<EgoRoute> planTourRoute(const Town& town, const EgoParams& params,
-                                       std::uint64_t seed, int start, int starts,
-                                       double coverage) {
+                                       std::uint64_t seed, int start, int starts, double coverage) {
   ORFIELD_RETURN_IF_ERROR(params.validate());
   if (town.roads.empty()) return core::invalidArgument("planTourRoute: the town has no roads");
   if (starts < 1 || start < 0 || start >= starts)
@@ -358,12 +357,12 @@ core::Expected<EgoRoute> planTourRoute(const Town& town, const EgoParams& params
     if (g.degree[i] >= 3) candidates.push_back(i);
   if (candidates.empty()) return core::failedPrecondition("planTourRoute: no junction");
   EgoRoute route;
-  route.legs = chooseTourLegs(g, town.roads.size(), candidates[rng() % candidates.size()],
-                              coverage);
+  route.legs =
+      chooseTourLegs(g, town.roads.size(), candidates[rng() % candidates.size()], coverage);
   if (route.legs.size() < 2) return core::failedPrecondition("planTourRoute: no tour");
   // Start k of n: the same closed tour, begun k/n of its legs later.
-  const std::size_t offset = route.legs.size() * static_cast<std::size_t>(start) /
-                             static_cast<std::size_t>(starts);
+  const std::size_t offset =
+      route.legs.size() * static_cast<std::size_t>(start) / static_cast<std::size_t>(starts);
   std::rotate(route.legs.begin(), route.legs.begin() + static_cast<long>(offset), route.legs.end());
   for (std::size_t i = 0; i + 1 < route.legs.size(); ++i) {
     const RouteLeg &a = route.legs[i], &b = route.legs[i + 1];

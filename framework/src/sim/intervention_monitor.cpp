@@ -89,7 +89,9 @@ ReferenceTrack::Projection ReferenceTrack::project(const Eigen::Vector2d& p, dou
 }
 
 core::Pose2 ReferenceTrack::poseAt(double s_m) const {
-  if (path_.size() < 2) return path_.empty() ? core::Pose2{} : core::Pose2{path_.points[0].x(), path_.points[0].y(), 0.0};
+  if (path_.size() < 2)
+    return path_.empty() ? core::Pose2{}
+                         : core::Pose2{path_.points[0].x(), path_.points[0].y(), 0.0};
   const std::size_t i = std::min<std::size_t>(
       path_.size() - 2,
       static_cast<std::size_t>(std::upper_bound(s_.begin(), s_.end(), s_m) - s_.begin()) - 1);
@@ -99,8 +101,8 @@ core::Pose2 ReferenceTrack::poseAt(double s_m) const {
   return {q.x(), q.y(), std::atan2(d.y(), d.x())};
 }
 
-InterventionMonitor::InterventionMonitor(InterventionParams params,
-                                         const ReferenceTrack& reference, double start_s_m)
+InterventionMonitor::InterventionMonitor(InterventionParams params, const ReferenceTrack& reference,
+                                         double start_s_m)
     : params_(params),
       reference_(reference),
       progress_s_(start_s_m),
@@ -113,8 +115,8 @@ std::optional<std::string> InterventionMonitor::footprintFailure(const core::Pos
                                                                  const DriveWorld& world,
                                                                  std::string* detail) const {
   const double f = params_.car_front_m, r = -params_.car_rear_m, w = params_.car_half_width_m;
-  const Eigen::Vector2d corners[] = {{f, w}, {f, -w}, {r, w}, {r, -w}, {f, 0.0}, {0.5 * (f + r), w},
-                                     {0.5 * (f + r), -w}};
+  const Eigen::Vector2d corners[] = {
+      {f, w}, {f, -w}, {r, w}, {r, -w}, {f, 0.0}, {0.5 * (f + r), w}, {0.5 * (f + r), -w}};
   for (const Eigen::Vector2d& c : corners) {
     const Eigen::Vector2d m = car.transform(c);
     if (world.occupied && world.occupied(m)) {
@@ -157,8 +159,8 @@ std::optional<core::Intervention> InterventionMonitor::check(double t_s, const c
     last_progress_t_ = t_s;
   } else if (t_s - last_progress_t_ > params_.no_progress_s) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "less than %.1f m of progress in %.0f s",
-                  params_.min_progress_m, params_.no_progress_s);
+    std::snprintf(buf, sizeof buf, "less than %.1f m of progress in %.0f s", params_.min_progress_m,
+                  params_.no_progress_s);
     return fail(t_s, car, "no_progress", buf);
   }
   return std::nullopt;

@@ -78,7 +78,8 @@ core::Expected<VehicleParams> VehicleParams::fromYaml(const YAML::Node& node,
     const std::string key = kv.first.as<std::string>();
     const Field* f = std::find_if(std::begin(kFields), std::end(kFields),
                                   [&](const Field& x) { return key == x.key; });
-    if (f == std::end(kFields)) return core::invalidArgument(origin + ": unknown key vehicle." + key);
+    if (f == std::end(kFields))
+      return core::invalidArgument(origin + ": unknown key vehicle." + key);
     try {
       p.*(f->value) = kv.second.as<double>();
     } catch (const YAML::Exception&) {

@@ -153,7 +153,8 @@ class SimDriver : public orfield::plugin::Driver {
     const core::Pose3 inv = origin_.inverse();
     core::Path local;
     for (const auto& q : noisy->route.points) {
-      local.points.push_back((inv * Eigen::Vector3d(q.x(), q.y(), origin_.translation().z())).head<2>());
+      local.points.push_back(
+          (inv * Eigen::Vector3d(q.x(), q.y(), origin_.translation().z())).head<2>());
     }
     guidance_ = std::make_shared<const core::Path>(core::resampleByArcLength(local, 0.5));
     return Status::ok();
@@ -240,8 +241,8 @@ class SimDriver : public orfield::plugin::Driver {
     for (long long k = -n; k <= n; ++k) {
       const long long i = static_cast<long long>(progress_) + k * step;
       if (k == 0 || i < 0 || i > last) continue;
-      const core::Pose3 sensor = sim::sensorPose(
-          *town_, route_.poses[static_cast<std::size_t>(i)], cfg_.lidar.mount_height_m);
+      const core::Pose3 sensor = sim::sensorPose(*town_, route_.poses[static_cast<std::size_t>(i)],
+                                                 cfg_.lidar.mount_height_m);
       core::Frame f;
       f.pose = origin_.inverse() * sensor;
       f.cloud = lidar_->scan(sensor, static_cast<std::uint64_t>(i) * 7919u + cfg_.seed);

@@ -32,10 +32,9 @@ class DriveTest : public ::testing::Test {
              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
-    std::ofstream(root_ / "tiny.yaml")
-        << "seed: 3\ntown: {size_m: 150.0, block_m: 60.0}\n"
-           "lidar: {model: livox_mid360, livox_points: 8000}\n"
-           "interventions: {no_progress_s: 3.0}\n";
+    std::ofstream(root_ / "tiny.yaml") << "seed: 3\ntown: {size_m: 150.0, block_m: 60.0}\n"
+                                          "lidar: {model: livox_mid360, livox_points: 8000}\n"
+                                          "interventions: {no_progress_s: 3.0}\n";
   }
   ~DriveTest() override { fs::remove_all(root_); }
 

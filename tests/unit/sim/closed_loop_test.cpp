@@ -57,6 +57,16 @@ TEST(ClosedLoopDrive, FollowingTheReferenceNeedsNoInterventionAndFinishes) {
   EXPECT_GE(d.progressM(), 57.0);  // finished: within 3 m of the end
 }
 
+TEST(ClosedLoopDrive, TracksAReferenceInAnyDirection) {
+  core::Path south;  // heading -pi/2, a plan straight ahead in the car's frame
+  for (double y = 0; y >= -60; y -= 1.0) south.points.push_back({5.0, y});
+  ClosedLoopDrive d({}, {}, south, openWorld());
+  const auto events = drive(&d, line(0, 30), 15.0);
+  EXPECT_TRUE(events.empty());
+  EXPECT_NEAR(d.pose().x, 5.0, 0.3);
+  EXPECT_LT(d.pose().y, -30.0);
+}
+
 TEST(ClosedLoopDrive, APlanTakesEffectOnlyAtItsStamp) {
   ClosedLoopDrive d({}, {}, line(0, 60), openWorld());
   d.command(line(0, 30), d.pose(), 1.0);  // available after 1 s of latency

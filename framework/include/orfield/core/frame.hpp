@@ -32,12 +32,12 @@ struct Intervention {
 
 // Closed loop only: what the vehicle did between the previous frame and this one (map frame).
 struct DriveReport {
-  std::vector<Pose2> driven;                   // vehicle poses of the integration steps
-  std::vector<Intervention> interventions;     // since the previous frame
-  std::shared_ptr<const Path> reference;       // the whole reference trajectory (a manual drive)
-  double progress_m = 0.0;                     // along the reference
-  double cross_track_m = 0.0;                  // distance to the lane centre now [m]
-  bool finished = false;                       // the reference is driven to its end
+  std::vector<Pose2> driven;                // vehicle poses of the integration steps
+  std::vector<Intervention> interventions;  // since the previous frame
+  std::shared_ptr<const Path> reference;    // the whole reference trajectory (a manual drive)
+  double progress_m = 0.0;                  // along the reference
+  double cross_track_m = 0.0;               // distance to the lane centre now [m]
+  bool finished = false;                    // the reference is driven to its end
 };
 
 struct Frame {

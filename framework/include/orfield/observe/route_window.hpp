@@ -22,6 +22,10 @@ struct ORFIELD_API RouteWindowParams {
   double heading_gate_deg = 90.0;  // causal: route direction within this of the ego heading
   double max_advance_m = 30.0;     // causal: how far along the route one update may move [m]
   double max_offset_m = 40.0;      // causal: a match farther than this from the ego is "lost"
+  // causal: the first match is searched only within max_advance_m of the route's start (a
+  // vehicle that starts its route, e.g. a closed tour that passes its start again), instead of
+  // along the whole route.
+  bool first_match_at_start = false;
 
   core::Status validate() const;
 };

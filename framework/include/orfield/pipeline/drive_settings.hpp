@@ -17,14 +17,14 @@
 namespace orfield::pipeline {
 
 struct DriveScene {
-  std::string id;                     // e.g. "small"
-  std::filesystem::path sim_config;   // absolute
+  std::string id;                    // e.g. "small"
+  std::filesystem::path sim_config;  // absolute
 };
 
 struct ORFIELD_API DriveSettings {
   std::vector<DriveScene> scenes;
-  int starts = 3;               // starting positions per scene, evenly along its tour
-  double time_limit_s = 600.0;  // simulated seconds per drive
+  int starts = 3;                  // starting positions per scene, evenly along its tour
+  double time_limit_s = 600.0;     // simulated seconds per drive
   double cycle_budget_ms = 100.0;  // a cycle longer than this is late (the scan rate is 10 Hz)
   // Simulated compute time = measured x factor: 1 = real time on this machine, 0 = compute time
   // not counted (every cycle takes one scan period), other values study slower or faster CPUs.

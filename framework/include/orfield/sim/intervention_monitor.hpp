@@ -23,13 +23,13 @@
 namespace orfield::sim {
 
 struct ORFIELD_API InterventionParams {
-  double off_route_m = 6.0;       // off_route beyond this distance from the reference
-  double no_progress_s = 15.0;    // no_progress: less than min_progress_m in this time
+  double off_route_m = 6.0;     // off_route beyond this distance from the reference
+  double no_progress_s = 15.0;  // no_progress: less than min_progress_m in this time
   double min_progress_m = 2.0;
-  double resume_ahead_m = 8.0;    // the car is put back this far past the failure
-  double search_back_m = 15.0;    // the progress search window around the current progress
+  double resume_ahead_m = 8.0;  // the car is put back this far past the failure
+  double search_back_m = 15.0;  // the progress search window around the current progress
   double search_ahead_m = 40.0;
-  double car_front_m = 3.6;       // footprint from the rear axle (collision, off_road)
+  double car_front_m = 3.6;  // footprint from the rear axle (collision, off_road)
   double car_rear_m = 0.9;
   double car_half_width_m = 0.9;
 

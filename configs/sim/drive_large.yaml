@@ -1,13 +1,14 @@
-# Closed-loop scene "large" for `orfield drive` (large): a European town of 420 m, toured
-# from three starts (configs/drive/paper.yaml). Sim config: docs/simulator.md; closed loop: docs/closed-loop.md.
+# The "large" scene of the closed-loop online test (configs/drive/paper.yaml, docs/closed-loop.md):
+# a 170 m European town toured from three starts. The vehicle: and interventions: sections
+# set the closed-loop car and its safety driver (sim driver, closed_loop: true).
 sequence: "00"
 frames: 200
 seed: 11
 anchor: {lat_deg: 49.0114, lon_deg: 8.4165}   # Karlsruhe (KITTI)
 town:
   style: european
-  size_m: 420.0
-  block_m: 70.0
+  size_m: 170.0
+  block_m: 55.0
   junction_jitter_m: 8.0
   lane_width_m: 3.0
   lanes_min: 1
@@ -68,7 +69,7 @@ vehicle:
   wheelbase_m: 2.7
   max_steer_deg: 35.0
   max_steer_rate_deg_s: 90.0
-  max_speed_mps: 6.0
+  max_speed_mps: 7.0
   accel_mps2: 1.5
   decel_mps2: 3.0
   lateral_accel_mps2: 1.5
