@@ -64,24 +64,44 @@ void setup(CLI::App& app, GlobalOptions& options) {
     }
     // Check the pair selection before a run folder is created.
     if (auto pairs = pipeline::selectPairs(*experiment, opt.only); !pairs) fail(pairs.status());
+    std::filesystem::path previous_latest;
+    bool new_folder = false;
     if (args->out.empty()) {
+      previous_latest = pipeline::latestRunTarget("runs");
       auto dir = pipeline::createRunFolder("runs", experiment->name);
       if (!dir) fail(dir.status());
       opt.out_dir = dir.value();
+      new_folder = true;
     } else {
       opt.out_dir = args->out;
       std::error_code ec;
       std::filesystem::create_directories(opt.out_dir, ec);
       if (ec) fail(core::ioError(opt.out_dir.string() + ": cannot create: " + ec.message()));
     }
+    // A run that produced nothing leaves no folder behind and runs/latest where it was.
+    auto failRun = [&](const core::Status& s) {
+      if (new_folder) (void)pipeline::discardRunFolder("runs", opt.out_dir, previous_latest);
+      fail(s);
+    };
     auto summary = pipeline::runAblation(*experiment, *host, opt, logger);
-    if (!summary) fail(summary.status());
+    if (!summary) failRun(summary.status());
+    if (summary->rows == 0) {
+      failRun(core::failedPrecondition(
+          "no frame was evaluated: --frames " + (args->frames.empty() ? "(all)" : args->frames) +
+          (opt.shard.count > 1 ? " --shard " + args->shard : "") +
+          " selects none of the driver's frames, or the driver delivered none"));
+    }
     std::cout << "run folder: " << opt.out_dir.string() << "\n"
               << "frames evaluated: " << summary->frames_evaluated
               << " (resumed: " << summary->frames_resumed << "), rows: " << summary->rows
               << ", failed rows: " << summary->failed_rows
               << ", driver errors: " << summary->driver_errors << "\n"
               << "summary: " << (opt.out_dir / "summary.md").string() << "\n";
+    if (summary->failed_rows == summary->rows) {
+      std::cerr << "every row failed: no method produced a plan (see the failed-rows table of "
+                << (opt.out_dir / "summary.md").string() << ")\n";
+      throw Exit{1};
+    }
   });
 }
 

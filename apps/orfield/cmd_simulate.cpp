@@ -38,6 +38,11 @@ void setup(CLI::App& app, GlobalOptions& /*options*/) {
       std::cerr << "orfield simulate: " << cfg.status().message() << "\n";
       throw Exit{2};
     }
+    if (o->frames == 0 || o->frames < -1) {
+      std::cerr << "orfield simulate: --frames " << o->frames
+                << ": must be >= 1 (leave it out for the config's " << cfg->frames << ")\n";
+      throw Exit{2};
+    }
     if (o->frames > 0) cfg->frames = o->frames;
     if (o->seed >= 0) cfg->seed = static_cast<std::uint64_t>(o->seed);
     const bool tty = ::isatty(2);

@@ -86,6 +86,17 @@ case "$case_name" in
     [ ! -e "$tmp/r2" ] || fail "a refused run must not create its folder"
     out=$("$cli" ablate configs/ablation/demo.yaml --frames 5:2 --out "$tmp/r3" 2>&1) && fail "--frames 5:2 must fail"
     expect "$out" "--frames '5:2'"
+    # Nothing done is no success: frames past the end, with the default folder, leave no folder
+    # and no runs/latest behind.
+    cfg="$PWD/configs/ablation/demo.yaml"
+    out=$(cd "$tmp" && "$cli" ablate "$cfg" --frames 99999: --no-progress 2>&1) && fail "--frames past the end must fail"
+    expect "$out" "no frame was evaluated: --frames 99999:"
+    [ -z "$(ls -A "$tmp/runs" 2>/dev/null)" ] || fail "a run that evaluated nothing left $(ls "$tmp/runs")"
+    printf 'driver: {plugin: sim, frames: 2}\nfields:\n  Ne: {plugin: nearest}\nplanners:\n  Bez: {plugin: field_bezier}\nablation: [[none, Bez]]\n' > "$tmp/allfail.yaml"
+    out=$("$cli" ablate "$tmp/allfail.yaml" --out "$tmp/allfail" --no-progress 2>&1) && fail "a run whose every row failed must fail"
+    expect "$out" "every row failed"
+    out=$("$cli" simulate configs/sim/european.yaml --out "$tmp/sim0" --frames 0 2>&1) && fail "simulate --frames 0 must fail"
+    expect "$out" "--frames 0: must be >= 1"
     out=$("$cli" merge "$tmp" --out "$tmp/m" 2>&1) && fail "merging a non-run folder must fail"
     expect "$out" "run.json: missing"
     ;;

@@ -32,4 +32,24 @@ core::Expected<fs::path> createRunFolder(const fs::path& base, const std::string
   return dir;
 }
 
+fs::path latestRunTarget(const fs::path& base) {
+  std::error_code ec;
+  const fs::path target = fs::read_symlink(base / "latest", ec);
+  return ec ? fs::path() : target;
+}
+
+core::Status discardRunFolder(const fs::path& base, const fs::path& dir,
+                              const fs::path& previous_latest) {
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (ec) return core::ioError("cannot remove " + dir.string() + ": " + ec.message());
+  const fs::path latest = base / "latest";
+  fs::remove(latest, ec);
+  if (previous_latest.empty()) return core::Status::ok();
+  fs::create_directory_symlink(previous_latest, latest, ec);
+  if (ec) return core::ioError("cannot point " + latest.string() + " back at " +
+                               previous_latest.string() + ": " + ec.message());
+  return core::Status::ok();
+}
+
 }  // namespace orfield::pipeline
