@@ -37,8 +37,8 @@ const PluginSpec* Experiment::findPlanner(const std::string& id) const {
 namespace {
 
 const std::vector<std::string> kTopLevelKeys = {
-    "name",   "description", "seed",     "plugin_paths", "driver",
-    "fields", "planners",    "ablation", "observation",  "evaluation", "drive"};
+    "name",     "description", "seed",        "plugin_paths", "driver", "fields",
+    "planners", "ablation",    "observation", "evaluation",   "drive"};
 
 class Loader {
  public:

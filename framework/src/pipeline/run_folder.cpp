@@ -47,8 +47,9 @@ core::Status discardRunFolder(const fs::path& base, const fs::path& dir,
   fs::remove(latest, ec);
   if (previous_latest.empty()) return core::Status::ok();
   fs::create_directory_symlink(previous_latest, latest, ec);
-  if (ec) return core::ioError("cannot point " + latest.string() + " back at " +
-                               previous_latest.string() + ": " + ec.message());
+  if (ec)
+    return core::ioError("cannot point " + latest.string() + " back at " +
+                         previous_latest.string() + ": " + ec.message());
   return core::Status::ok();
 }
 

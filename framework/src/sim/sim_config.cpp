@@ -15,9 +15,10 @@ core::Expected<SimConfig> simConfigFromYaml(const YAML::Node& root, const std::s
         key == "interventions") {
       continue;
     }
-    return core::invalidArgument(origin + ": unknown key '" + key +
-                                 "' (town, lidar, ego, osm_noise, anchor, frames, seed, sequence, vehicle, "
-                                 "interventions)");
+    return core::invalidArgument(
+        origin + ": unknown key '" + key +
+        "' (town, lidar, ego, osm_noise, anchor, frames, seed, sequence, vehicle, "
+        "interventions)");
   }
   auto town = townParamsFromYaml(root["town"], origin);
   if (!town) return town.status();

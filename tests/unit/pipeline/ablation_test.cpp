@@ -123,8 +123,8 @@ TEST(ShardedFramesTest, TakesEveryNthSelectedFrameAndCountsThem) {
 }
 
 TEST(FolderLockTest, ASecondHolderIsRefusedNamingTheFirstAndTheLockEndsWithItsHolder) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("orfield_lock_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("orfield_lock_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   {
     auto first = FolderLock::acquire(dir);

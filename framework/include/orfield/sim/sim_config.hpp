@@ -1,5 +1,6 @@
 // SimConfig: one simulator configuration file (configs/sim/*.yaml): the town, the LiDAR, the ego
-// motion, the OSM noise, the closed-loop car and its interventions, the ENU anchor (lat/lon in degrees), the frame count and the seed.
+// motion, the OSM noise, the closed-loop car and its interventions, the ENU anchor (lat/lon in
+// degrees), the frame count and the seed.
 #pragma once
 
 #include <cstdint>
@@ -22,9 +23,9 @@ struct SimConfig {
   LidarParams lidar;
   EgoParams ego;
   OsmNoiseParams osm_noise;
-  VehicleParams vehicle;            // the closed-loop car (sim driver, closed_loop: true)
+  VehicleParams vehicle;             // the closed-loop car (sim driver, closed_loop: true)
   InterventionParams interventions;  // when the closed-loop safety driver steps in
-  double anchor_lat_deg = 49.0114;  // Karlsruhe, like KITTI
+  double anchor_lat_deg = 49.0114;   // Karlsruhe, like KITTI
   double anchor_lon_deg = 8.4165;
   int frames = 200;
   std::uint64_t seed = 1;

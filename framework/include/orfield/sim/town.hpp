@@ -97,7 +97,7 @@ struct ORFIELD_API Town {
 
   double groundZ(double x, double y) const;  // terrain height without curbs [m]
   std::uint16_t groundLabelAt(double x, double y) const;
-  bool drivable(double x, double y) const;  // road or parking
+  bool drivable(double x, double y) const;    // road or parking
   bool occupiedAt(double x, double y) const;  // a building, fence, tree (false outside)
   // Junction-to-junction road graph as OSM-like ways (noise-free), anchored at lat/lon.
   geo::RoadGraph toRoadGraph(double anchor_lat, double anchor_lon) const;
