@@ -1,6 +1,5 @@
 #include "orfield/pipeline/ablation.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <set>
 
@@ -17,15 +16,12 @@
 #include "orfield/pipeline/sequence_alignment.hpp"
 #include "orfield/pipeline/summary.hpp"
 
+#include "elapsed.hpp"
+
 namespace fs = std::filesystem;
 
 namespace orfield::pipeline {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // route_<sequence>.csv (map frame, metres) for the trajectory pictures, once per sequence.
 class RouteFiles {

@@ -1,7 +1,6 @@
 #include "orfield/pipeline/drive.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -22,15 +21,12 @@
 #include "orfield/pipeline/summary.hpp"
 #include "orfield/sim/sim_config.hpp"
 
+#include "elapsed.hpp"
+
 namespace fs = std::filesystem;
 
 namespace orfield::pipeline {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // One drive: a method (pair index) on a scene from a start.
 struct DriveUnit {

@@ -15,6 +15,8 @@
 
 #include "orfield/io/atomic_file.hpp"
 
+#include "json_lines.hpp"
+
 namespace orfield::pipeline {
 namespace {
 
@@ -264,22 +266,8 @@ std::string toCsvLine(const DriveRecord& r) {
 }
 
 core::Expected<ReadDriveRecords> readDriveRecords(const std::filesystem::path& jsonl) {
-  ReadDriveRecords out;
-  std::error_code ec;
-  if (!std::filesystem::exists(jsonl, ec)) return out;
-  std::ifstream in(jsonl);
-  if (!in) return core::ioError(jsonl.string() + ": cannot open");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    auto record = driveRecordFromJsonLine(line);
-    if (!record) {
-      ++out.dropped_lines;
-      continue;
-    }
-    out.records.push_back(std::move(record.value()));
-  }
-  return out;
+  return readJsonLines<ReadDriveRecords>(
+      jsonl, [](const std::string& line) { return driveRecordFromJsonLine(line); });
 }
 
 void sortDriveRecords(std::vector<DriveRecord>* records) {

@@ -1,16 +1,8 @@
 #include "orfield/pipeline/frame_stages.hpp"
 
-#include <chrono>
+#include "elapsed.hpp"
 
 namespace orfield::pipeline {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-}  // namespace
 
 FrameFields computeFields(const PluginSet& plugins, const std::vector<std::string>& ids,
                           const core::Observation& observation, const std::string& where,

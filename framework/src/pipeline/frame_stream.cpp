@@ -1,16 +1,15 @@
 #include "orfield/pipeline/frame_stream.hpp"
 
-#include <chrono>
+#include "elapsed.hpp"
 
 namespace orfield::pipeline {
 
 core::Expected<std::shared_ptr<core::Frame>> FrameStream::next() {
-  using Clock = std::chrono::steady_clock;
   for (int consecutive = 1;; ++consecutive) {
     auto frame = std::make_shared<core::Frame>();
     const auto t0 = Clock::now();
     const core::Status st = driver_.next(frame.get());
-    last_read_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    last_read_ms_ = msSince(t0);
     if (st.code() == core::StatusCode::kEndOfData) return std::shared_ptr<core::Frame>();
     if (st.isOk()) return frame;
     ++errors_;

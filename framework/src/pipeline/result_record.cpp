@@ -9,6 +9,8 @@
 
 #include "orfield/io/atomic_file.hpp"
 
+#include "json_lines.hpp"
+
 namespace orfield::pipeline {
 namespace {
 
@@ -150,22 +152,8 @@ std::string toCsvLine(const ResultRecord& r, eval::MetricDefinition d) {
 }
 
 core::Expected<ReadRecords> readRecords(const std::filesystem::path& jsonl) {
-  ReadRecords out;
-  std::error_code ec;
-  if (!std::filesystem::exists(jsonl, ec)) return out;
-  std::ifstream in(jsonl);
-  if (!in) return core::ioError(jsonl.string() + ": cannot open");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    auto record = fromJsonLine(line);
-    if (!record) {
-      ++out.dropped_lines;
-      continue;
-    }
-    out.records.push_back(std::move(record.value()));
-  }
-  return out;
+  return readJsonLines<ReadRecords>(jsonl,
+                                    [](const std::string& line) { return fromJsonLine(line); });
 }
 
 void sortRecords(std::vector<ResultRecord>* records) {

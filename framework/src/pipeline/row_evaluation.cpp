@@ -1,7 +1,7 @@
 #include "orfield/pipeline/row_evaluation.hpp"
 
-#include <chrono>
 #include <vector>
+#include "elapsed.hpp"
 
 namespace orfield::pipeline {
 
@@ -19,7 +19,6 @@ core::Path cutGroundTruth(const std::deque<core::Pose2>& past, const core::Pose2
 }
 
 void scoreRow(const core::Path& truth, const eval::MetricParams& metric, ResultRecord* row) {
-  using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   eval::MetricParams paper = metric, arc = metric;
   paper.definition = eval::MetricDefinition::kPaper;
@@ -28,7 +27,7 @@ void scoreRow(const core::Path& truth, const eval::MetricParams& metric, ResultR
     row->paper[k] = eval::evaluateAtRadius(row->path, truth, kRadiiM[k], paper);
     row->arc_length[k] = eval::evaluateAtRadius(row->path, truth, kRadiiM[k], arc);
   }
-  row->times.metrics_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  row->times.metrics_ms = msSince(t0);
 }
 
 }  // namespace orfield::pipeline
