@@ -263,9 +263,12 @@ class DriveLoop {
 
   static void scoreCoverage(const DriveTally& tally, DriveRecord* rec) {
     auto kept = eval::deduplicateReference(rec->reference);
-    if (!kept) return;
-    auto curve = eval::coverageCurve(kept.value(), tally.driven);
-    if (!curve || curve->size() != 31) return;
+    auto curve = kept ? eval::coverageCurve(kept.value(), tally.driven) : kept.status();
+    if (!curve || curve->size() != 31) {  // said in the record, never a silent 0
+      rec->message += std::string(rec->message.empty() ? "" : "; ") + "coverage not computed: " +
+                      (curve ? std::string("not 31 radii") : curve.status().toString());
+      return;
+    }
     rec->coverage_curve = curve.value();
     for (std::size_t k = 0; k < kDriveCoverageRadiiM.size(); ++k)
       rec->coverage[k] = curve->at(10 * k);
