@@ -47,7 +47,8 @@ void printProgress(const learn::TrainProgress& p, bool line_mode) {
 }
 
 void setup(CLI::App& app, GlobalOptions& options) {
-  auto* cmd = app.add_subcommand("train", "Train the learned orientation field (DeepOrField)");
+  auto* cmd = app.add_subcommand(
+      "train", "Train the learned orientation field (DeepOrField) or the end-to-end baseline");
   auto args = std::make_shared<TrainArgs>();
   cmd->add_option("CONFIG", args->file, "Training YAML (configs/train/*.yaml)")->required();
   cmd->add_option("--out", args->out, "Run folder; default runs/<time>_<name>/");
@@ -57,6 +58,7 @@ void setup(CLI::App& app, GlobalOptions& options) {
       "Examples:\n"
       "  orfield train configs/train/deeporfield.yaml --out runs/train_lean\n"
       "  orfield train configs/train/deeporfield.yaml --out runs/train_lean --resume\n"
+      "  orfield train configs/train/end_to_end.yaml --out runs/train_end_to_end\n"
       "The folder gets config.yaml, train.jsonl, loss.png, checkpoint.pt and, at the end,\n"
       "model.pt + model.json (copy both to models/ to ship them). Ctrl-C checkpoints first.");
   cmd->callback([&options, args] {
@@ -91,7 +93,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
     }
     std::cout << "trained " << t.iterations << " iterations (" << t.samples << " samples, "
               << minutes(t.wall_s) << ", " << t.samples_per_s << " samples/s): loss "
-              << t.final_train_loss << ", validation " << t.final_val_loss << " half-turns\n"
+              << t.final_train_loss << ", validation " << t.final_val_loss
+              << (config->network.predictsTrajectory() ? " m" : " half-turns") << "\n"
               << "model: " << summary->model.string() << " (+ model.json)\n";
   });
 }

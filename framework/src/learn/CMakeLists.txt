@@ -1,5 +1,6 @@
-# orfield::learn (liborfield_learn.so): the DeepOrField network on LibTorch, its training
-# (`orfield train`) and inference (the `deep` field source). A library of its own so that only
+# orfield::learn (liborfield_learn.so): the DeepOrField network and the end-to-end baseline's on
+# LibTorch, their training (`orfield train`) and inference (the `deep` field source, the
+# `end_to_end` planner). A library of its own so that only
 # what learns or infers loads LibTorch; its public headers (include/orfield/learn/) are
 # LibTorch-free, salsanext.hpp is the one private header that includes it.
 find_package(Torch REQUIRED)
@@ -7,7 +8,14 @@ add_library(orfield_learn SHARED
   network_spec.cpp
   model_card.cpp
   salsanext.cpp
+  trajectory_net.cpp
+  networks.cpp
+  model_input.cpp
+  training_batch.cpp
+  field_recipe.cpp
+  trajectory_recipe.cpp
   field_model.cpp
+  trajectory_model.cpp
   sample_stream.cpp
   train_config.cpp
   trainer.cpp

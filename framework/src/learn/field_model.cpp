@@ -4,6 +4,8 @@
 #include <map>
 #include <mutex>
 
+#include "model_input.hpp"
+#include "networks.hpp"
 #include "salsanext.hpp"
 
 namespace orfield::learn {
@@ -27,6 +29,11 @@ core::Expected<FieldModel> FieldModel::load(const std::filesystem::path& weights
   }
   auto card = ModelCard::read(ModelCard::cardPathFor(weights));
   if (!card) return card.status();
+  if (card->network.predictsTrajectory()) {
+    return core::invalidArgument("model " + weights.string() +
+                                 " is an end-to-end trajectory network (trajectory_cnn), not a "
+                                 "field: use it with the end_to_end planner");
+  }
   auto impl = std::make_unique<Impl>();
   impl->card = *card;
   try {
@@ -57,37 +64,8 @@ core::Expected<FieldModel> FieldModel::load(const std::filesystem::path& weights
 }
 
 core::Expected<std::vector<float>> FieldModel::inputOf(const core::Observation& obs) const {
-  const ModelCard& c = impl_->card;
-  ORFIELD_RETURN_IF_ERROR(c.checkGrid(obs.geometry));
-  const std::size_t n = obs.geometry.cellCount();
-  const NetworkSpec& spec = c.network;
-  if (obs.bev.size() != n) return core::invalidArgument("the observation has no BEV");
-  if (spec.reads(InputGroup::kInitial) &&
-      (!obs.initial_field || obs.initial_field->vectors().size() != n)) {
-    return core::failedPrecondition("the model reads the initial field; the observation has none");
-  }
-  if (spec.reads(InputGroup::kDistance) && (!obs.distance_map || obs.distance_map->size() != n)) {
-    return core::failedPrecondition("the model reads the distance map; the observation has none");
-  }
-  std::vector<float> in;
-  in.reserve(static_cast<std::size_t>(spec.inputChannels()) * n);
-  for (int ch : spec.channelIndices()) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const float v = ch < 3    ? obs.bev.data()[k][ch]
-                      : ch == 3 ? obs.initial_field->vectors().data()[k].x()
-                      : ch == 4 ? obs.initial_field->vectors().data()[k].y()
-                                : obs.distance_map->data()[k];
-      if (!std::isfinite(v)) {
-        static const char* kNames[] = {"BEV intensity",   "BEV height",      "BEV density",
-                                       "initial field x", "initial field y", "distance map"};
-        return core::invalidArgument(std::string("non-finite ") + kNames[ch] + " at cell (" +
-                                     std::to_string(k / obs.geometry.cols) + ", " +
-                                     std::to_string(k % obs.geometry.cols) + ")");
-      }
-      in.push_back(v);
-    }
-  }
-  return in;
+  ORFIELD_RETURN_IF_ERROR(impl_->card.checkGrid(obs.geometry));
+  return stackChannels(obs, impl_->card.network.channelIndices());
 }
 
 core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<float>& input,
@@ -158,10 +136,12 @@ core::Status writeUntrainedModel(const NetworkSpec& spec, const core::GridGeomet
   card.resolution_m = geometry.resolution_m;
   card.parameters = parameterCount(spec);
   card.training.command = "writeUntrainedModel (not trained)";
+  if (spec.predictsTrajectory()) card.output = kTrajectoryOutput;
   try {
     torch::manual_seed(seed);
-    net::OrFieldNet model(spec);
-    torch::save(model, weights.string());
+    torch::serialize::OutputArchive archive;
+    net::makeNetwork(spec)->save(archive);
+    archive.save_to(weights.string());
   } catch (const std::exception& e) {
     return core::ioError("cannot write " + weights.string() + ": " + e.what());
   }
@@ -169,9 +149,8 @@ core::Status writeUntrainedModel(const NetworkSpec& spec, const core::GridGeomet
 }
 
 long parameterCount(const NetworkSpec& spec) {
-  net::OrFieldNet model(spec);
   long n = 0;
-  for (const auto& p : model->parameters()) n += p.numel();
+  for (const auto& p : net::makeNetwork(spec)->parameters()) n += p.numel();
   return n;
 }
 

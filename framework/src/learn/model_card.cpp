@@ -14,13 +14,18 @@ namespace {
 nlohmann::json specJson(const NetworkSpec& s) {
   nlohmann::json inputs = nlohmann::json::array();
   for (InputGroup g : s.inputs) inputs.push_back(inputGroupName(g));
-  return {{"architecture", s.architecture},
-          {"base_channels", s.base_channels},
-          {"downsample", s.downsample},
-          {"depth", s.depth},
-          {"context_blocks", s.context_blocks},
-          {"dropout", s.dropout},
-          {"inputs", inputs}};
+  nlohmann::json j = {{"architecture", s.architecture},
+                      {"base_channels", s.base_channels},
+                      {"downsample", s.downsample},
+                      {"depth", s.depth},
+                      {"context_blocks", s.context_blocks},
+                      {"dropout", s.dropout},
+                      {"inputs", inputs}};
+  if (s.predictsTrajectory()) {
+    j["waypoints"] = s.waypoints;
+    j["waypoint_spacing_m"] = s.waypoint_spacing_m;
+  }
+  return j;
 }
 
 core::Expected<NetworkSpec> specFromJson(const nlohmann::json& j) {
@@ -31,6 +36,8 @@ core::Expected<NetworkSpec> specFromJson(const nlohmann::json& j) {
   s.depth = j.at("depth").get<int>();
   s.context_blocks = j.at("context_blocks").get<int>();
   s.dropout = j.at("dropout").get<double>();
+  s.waypoints = j.value("waypoints", s.waypoints);
+  s.waypoint_spacing_m = j.value("waypoint_spacing_m", s.waypoint_spacing_m);
   s.inputs.clear();
   for (const auto& name : j.at("inputs")) {
     auto g = parseInputGroup(name.get<std::string>());

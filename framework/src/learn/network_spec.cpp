@@ -73,11 +73,26 @@ NetworkSpec NetworkSpec::paper() {
 
 NetworkSpec NetworkSpec::lean() { return NetworkSpec{}; }
 
+NetworkSpec NetworkSpec::trajectory() {
+  NetworkSpec s;
+  s.architecture = "trajectory_cnn";
+  s.base_channels = 16;
+  s.downsample = 8;
+  s.depth = 3;
+  s.context_blocks = 1;
+  s.dropout = 0.1;
+  return s;
+}
+
 core::Status NetworkSpec::validate() const {
-  if (architecture != "salsanext" && architecture != "salsanext_lean") {
+  if (architecture != "salsanext" && architecture != "salsanext_lean" &&
+      architecture != "trajectory_cnn") {
     return core::invalidArgument("network.architecture = '" + architecture +
-                                 "' must be salsanext or salsanext_lean");
+                                 "' must be salsanext, salsanext_lean or trajectory_cnn");
   }
+  if (waypoints < 2 || waypoints > 200) return rangeError("waypoints", waypoints, "in [2, 200]");
+  if (!(waypoint_spacing_m >= 0.1 && waypoint_spacing_m <= 10.0))
+    return rangeError("waypoint_spacing_m", waypoint_spacing_m, "in [0.1, 10] m");
   if (base_channels < 4 || base_channels > 256 || base_channels % 4 != 0)
     return rangeError("base_channels", base_channels, "a multiple of 4 in [4, 256]");
   if (downsample < 1 || downsample > 8) return rangeError("downsample", downsample, "in [1, 8]");
@@ -131,6 +146,8 @@ core::Expected<NetworkSpec> NetworkSpec::fromYaml(const YAML::Node& node) {
       s = paper();
     else if (a == "salsanext_lean")
       s = lean();
+    else if (a == "trajectory_cnn")
+      s = trajectory();
     else
       s.architecture = a;  // validate() names it
   }
@@ -150,11 +167,15 @@ core::Expected<NetworkSpec> NetworkSpec::fromYaml(const YAML::Node& node) {
       ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.dropout));
     else if (k == "inputs")
       ORFIELD_RETURN_IF_ERROR(readInputs(v, &s.inputs));
+    else if (k == "waypoints")
+      ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.waypoints));
+    else if (k == "waypoint_spacing_m")
+      ORFIELD_RETURN_IF_ERROR(config::readOptional(node, k, "network." + k, &s.waypoint_spacing_m));
     else
       return core::invalidArgument(
           "network." + k +
           " is not a known key (architecture, base_channels, downsample, depth, context_blocks, "
-          "dropout, inputs)");
+          "dropout, inputs, waypoints, waypoint_spacing_m)");
   }
   ORFIELD_RETURN_IF_ERROR(s.validate());
   return s;
@@ -169,6 +190,10 @@ YAML::Node NetworkSpec::toYaml() const {
   n["context_blocks"] = context_blocks;
   n["dropout"] = dropout;
   for (InputGroup g : inputs) n["inputs"].push_back(inputGroupName(g));
+  if (predictsTrajectory()) {
+    n["waypoints"] = waypoints;
+    n["waypoint_spacing_m"] = waypoint_spacing_m;
+  }
   return n;
 }
 

@@ -8,14 +8,12 @@
 
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/io/kitti_sequence_reader.hpp"
-#include "orfield/observe/dataset_builder.hpp"
-#include "orfield/observe/sequence_frame.hpp"
 #include "orfield/sim/recorder.hpp"
 #include "orfield/sim/sim_config.hpp"
 
 namespace orfield::learn {
 
-using FramePtr = std::shared_ptr<const observe::FrameTrainingInputs>;
+using FramePtr = std::shared_ptr<const PoolFrame>;
 
 std::string TownSpec::name() const {
   return config.stem().string() + "_s" + std::to_string(seed) + (lidar.empty() ? "" : "_" + lidar);
@@ -85,24 +83,23 @@ core::Expected<std::vector<OpenSequence>> openSequences(
 }
 
 core::Expected<FramePtr> loadFrame(const std::vector<OpenSequence>& seqs,
-                                   const SampleStreamParams& p, std::mt19937_64* rng) {
+                                   const SampleRecipe& recipe, std::mt19937_64* rng) {
   std::uniform_int_distribution<std::size_t> pick_seq(0, seqs.size() - 1);
   const OpenSequence& s = seqs[pick_seq(*rng)];
   std::uniform_int_distribution<std::size_t> pick_frame(0, s.frames - 1);
-  const std::size_t index = pick_frame(*rng);
-  observe::SequenceFrameOptions options;
-  options.full_scans = p.full_scans;
-  auto frame = observe::loadSequenceFrame(s.sequence, index, options);
-  if (!frame) return frame.status();
-  auto inputs = observe::frameTrainingInputs(*frame, p.observation);
-  if (!inputs) return inputs.status();
-  return FramePtr(std::make_shared<observe::FrameTrainingInputs>(std::move(*inputs)));
+  return recipe.load(s.sequence, pick_frame(*rng));
+}
+
+std::shared_ptr<const SampleRecipe> recipeOr(std::shared_ptr<const SampleRecipe> recipe,
+                                             const SampleStreamParams& p) {
+  return recipe ? recipe : fieldRecipe(p.observation, p.labels, p.full_scans);
 }
 
 }  // namespace
 
 struct SampleStream::Impl {
   SampleStreamParams params;
+  std::shared_ptr<const SampleRecipe> recipe;
   std::vector<OpenSequence> sequences;
   std::vector<std::thread> workers;
   mutable std::mutex mutex;
@@ -124,7 +121,7 @@ struct SampleStream::Impl {
               u01(*rng) < 1.0 / params.uses_per_frame;
     }
     if (fresh) {
-      auto f = loadFrame(sequences, params, rng);
+      auto f = loadFrame(sequences, *recipe, rng);
       if (!f) return f.status();
       std::lock_guard lock(mutex);
       ++stats.frames;
@@ -148,10 +145,9 @@ struct SampleStream::Impl {
         if (stop) return;
       }
       auto frame = drawFrame(&rng);
-      core::Expected<observe::TrainingSample> sample =
-          frame ? observe::makeTrainingSample((*frame)->partial, (*frame)->free, (*frame)->blind,
-                                              params.labels, &rng)
-                : core::Expected<observe::TrainingSample>(frame.status());
+      core::Expected<std::optional<observe::SampleTensors>> sample =
+          frame ? recipe->draw(**frame, &rng)
+                : core::Expected<std::optional<observe::SampleTensors>>(frame.status());
       std::lock_guard lock(mutex);
       if (!sample) {
         error = sample.status();
@@ -159,11 +155,11 @@ struct SampleStream::Impl {
         ready.notify_all();
         return;
       }
-      if (!sample->has_route) {
+      if (!sample->has_value()) {
         ++stats.without_route;
         continue;
       }
-      queue.push_back(observe::toTensors(*sample));
+      queue.push_back(std::move(**sample));
       ready.notify_one();
     }
   }
@@ -181,12 +177,14 @@ SampleStream::~SampleStream() {
 }
 
 core::Expected<std::unique_ptr<SampleStream>> SampleStream::start(
-    const SampleStreamParams& params, const std::vector<std::filesystem::path>& sequences) {
+    const SampleStreamParams& params, const std::vector<std::filesystem::path>& sequences,
+    std::shared_ptr<const SampleRecipe> recipe) {
   ORFIELD_RETURN_IF_ERROR(params.validate());
   auto seqs = openSequences(sequences);
   if (!seqs) return seqs.status();
   auto impl = std::make_unique<Impl>();
   impl->params = params;
+  impl->recipe = recipeOr(std::move(recipe), params);
   impl->sequences = std::move(*seqs);
   std::unique_ptr<SampleStream> stream(new SampleStream(std::move(impl)));
   Impl* raw = stream->impl_.get();
@@ -215,10 +213,11 @@ SampleStreamStats SampleStream::stats() const {
 
 core::Expected<std::vector<observe::SampleTensors>> SampleStream::fixedSet(
     const SampleStreamParams& params, const std::vector<std::filesystem::path>& sequences,
-    int count, std::uint64_t seed) {
+    int count, std::uint64_t seed, std::shared_ptr<const SampleRecipe> recipe) {
   ORFIELD_RETURN_IF_ERROR(params.validate());
   auto seqs = openSequences(sequences);
   if (!seqs) return seqs.status();
+  recipe = recipeOr(std::move(recipe), params);
   std::mt19937_64 rng(seed);
   std::vector<observe::SampleTensors> out;
   int attempts = 0;
@@ -228,12 +227,11 @@ core::Expected<std::vector<observe::SampleTensors>> SampleStream::fixedSet(
                                       std::to_string(count) +
                                       " samples with a route found in the validation town");
     }
-    auto frame = loadFrame(*seqs, params, &rng);
+    auto frame = loadFrame(*seqs, *recipe, &rng);
     if (!frame) return frame.status();
-    auto sample = observe::makeTrainingSample((*frame)->partial, (*frame)->free, (*frame)->blind,
-                                              params.labels, &rng);
+    auto sample = recipe->draw(**frame, &rng);
     if (!sample) return sample.status();
-    if (sample->has_route) out.push_back(observe::toTensors(*sample));
+    if (sample->has_value()) out.push_back(std::move(**sample));
   }
   return out;
 }

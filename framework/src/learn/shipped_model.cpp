@@ -17,8 +17,8 @@ std::filesystem::path shippedModelDir() {
   return lib.parent_path().parent_path() / "share" / "orfield" / "models";
 }
 
-core::Expected<std::filesystem::path> shippedModelPath() {
-  const std::filesystem::path p = shippedModelDir() / kShippedModelName;
+core::Expected<std::filesystem::path> shippedModelPath(const std::string& name) {
+  const std::filesystem::path p = shippedModelDir() / name;
   if (!std::filesystem::exists(p)) {
     return core::notFound("the shipped model " + p.string() +
                           " does not exist (build the project, or set model: to a .pt file)");

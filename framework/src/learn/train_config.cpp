@@ -105,6 +105,19 @@ Status readRun(const YAML::Node& r, TrainConfig* c) {
   return Status::ok();
 }
 
+Status readTrajectory(const YAML::Node& t, TrainConfig* c) {
+  ORFIELD_RETURN_IF_ERROR(
+      onlyKeys(t, "trajectory",
+               {"mirror_probability", "route_shift_m", "route_rotate_deg", "min_future_m"}));
+  if (!t) return Status::ok();
+  TrajectorySampleParams& p = c->trajectory;
+  ORFIELD_RETURN_IF_ERROR(readKey(t, "trajectory", "mirror_probability", &p.mirror_probability));
+  ORFIELD_RETURN_IF_ERROR(readKey(t, "trajectory", "route_shift_m", &p.route_shift_m));
+  ORFIELD_RETURN_IF_ERROR(readKey(t, "trajectory", "route_rotate_deg", &p.route_rotate_deg));
+  ORFIELD_RETURN_IF_ERROR(readKey(t, "trajectory", "min_future_m", &p.min_future_m));
+  return Status::ok();
+}
+
 Status positive(const std::string& key, double v, double lo, double hi) {
   if (v >= lo && v <= hi) return Status::ok();
   return core::invalidArgument(key + " = " + std::to_string(v) + " must be in [" +
@@ -116,12 +129,14 @@ Status positive(const std::string& key, double v, double lo, double hi) {
 Status TrainConfig::validate() const {
   ORFIELD_RETURN_IF_ERROR(network.validate());
   ORFIELD_RETURN_IF_ERROR(data.validate());
+  ORFIELD_RETURN_IF_ERROR(trajectory.validate());
   const auto& g = data.observation.bev.geometry;
   if (g.rows % network.sideMultiple() != 0 || g.cols % network.sideMultiple() != 0) {
-    return core::invalidArgument("observation grid " + std::to_string(g.rows) + " x " +
-                                 std::to_string(g.cols) + " is not a multiple of " +
-                                 std::to_string(network.sideMultiple()) +
-                                 " (network.downsample * 2^network.depth)");
+    return core::invalidArgument(
+        "observation grid " + std::to_string(g.rows) + " x " + std::to_string(g.cols) +
+        " is not a multiple of " + std::to_string(network.sideMultiple()) +
+        (network.predictsTrajectory() ? " (network.downsample)"
+                                      : " (network.downsample * 2^network.depth)"));
   }
   for (const TownSpec& t : data.towns) {
     if (t.name() == validation.name())
@@ -149,7 +164,7 @@ core::Expected<TrainConfig> TrainConfig::fromFile(const std::filesystem::path& f
   auto fail = [&](const Status& s) { return s.withContext(origin); };
   if (Status s = onlyKeys(*root, "",
                           {"name", "description", "seed", "network", "data", "observation",
-                           "labels", "optimiser", "run"});
+                           "labels", "trajectory", "optimiser", "run"});
       !s) {
     return fail(s);
   }
@@ -168,6 +183,11 @@ core::Expected<TrainConfig> TrainConfig::fromFile(const std::filesystem::path& f
   auto labels = observe::labelParamsFromYaml((*root)["labels"], origin);
   if (!labels) return labels.status();
   c.data.labels = *labels;
+  if (Status s = readTrajectory((*root)["trajectory"], &c); !s) return fail(s);
+  if (!c.network.predictsTrajectory() && (*root)["trajectory"]) {
+    return fail(core::invalidArgument(
+        "trajectory: is for the end-to-end network (network.architecture: trajectory_cnn)"));
+  }
   if (Status s = readOptimiser((*root)["optimiser"], &c); !s) return fail(s);
   if (Status s = readRun((*root)["run"], &c); !s) return fail(s);
   c.data.seed = c.seed;

@@ -8,9 +8,10 @@
 #include <sstream>
 
 #include "loss_curve.hpp"
+#include "networks.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/version.hpp"
-#include "salsanext.hpp"
+#include "training_batch.hpp"
 
 namespace orfield::learn {
 
@@ -23,41 +24,15 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A batch as tensors: input [B, C, H, W] (the spec's channels), target delta [B, 1, H, W] in
-// half-turns relative to the initial field, mask [B, 1, H, W].
-struct Batch {
-  torch::Tensor input, target, mask;
-};
-
-Batch toBatch(const std::vector<observe::SampleTensors>& samples, const NetworkSpec& spec) {
-  const long b = static_cast<long>(samples.size());
-  const long h = samples[0].rows, w = samples[0].cols;
-  torch::Tensor full = torch::empty({b, 6, h, w});
-  torch::Tensor angle = torch::empty({b, 1, h, w});
-  torch::Tensor mask = torch::empty({b, 1, h, w});
-  for (long i = 0; i < b; ++i) {
-    const auto& s = samples[static_cast<std::size_t>(i)];
-    std::memcpy(full[i].data_ptr<float>(), s.input.data(), s.input.size() * sizeof(float));
-    std::memcpy(angle[i].data_ptr<float>(), s.target_angle.data(),
-                s.target_angle.size() * sizeof(float));
-    std::memcpy(mask[i].data_ptr<float>(), s.mask.data(), s.mask.size() * sizeof(float));
-  }
-  const torch::Tensor init_angle = torch::atan2(full.narrow(1, 4, 1), full.narrow(1, 3, 1));
-  const torch::Tensor target = net::wrapHalfTurns((angle - init_angle) / M_PI);
-  std::vector<long> idx;
-  for (int c : spec.channelIndices()) idx.push_back(c);
-  const torch::Tensor input = full.index_select(1, torch::tensor(idx, torch::kLong)).contiguous();
-  return {input, target, mask};
-}
-
 // The optimiser of §4.5: AdamW, backbone at lr, the head at head_lr, weight decay (the instance
 // norms have no parameters, so every parameter decays).
-std::unique_ptr<torch::optim::AdamW> makeOptimiser(net::OrFieldNet& model, const TrainConfig& c) {
+std::unique_ptr<torch::optim::AdamW> makeOptimiser(const net::Network& model,
+                                                   const TrainConfig& c) {
   std::vector<torch::optim::OptimizerParamGroup> groups;
-  groups.emplace_back(model->backboneParameters(),
+  groups.emplace_back(model.backbone,
                       std::make_unique<torch::optim::AdamWOptions>(
                           torch::optim::AdamWOptions(c.lr).weight_decay(c.weight_decay)));
-  groups.emplace_back(model->headParameters(),
+  groups.emplace_back(model.head,
                       std::make_unique<torch::optim::AdamWOptions>(
                           torch::optim::AdamWOptions(c.head_lr).weight_decay(c.weight_decay)));
   return std::make_unique<torch::optim::AdamW>(std::move(groups));
@@ -73,37 +48,41 @@ double setPolyLr(torch::optim::AdamW& opt, const TrainConfig& c, long it) {
   return c.lr * f;
 }
 
-// The same loss for delta = 0, i.e. of the initial field itself: what the network must beat.
-double identityLoss(const std::vector<Batch>& batches) {
-  double err = 0.0, cells = 0.0;
+// A loss over a set of batches: the mean over every masked cell or valid waypoint.
+template <class LossOf>
+double meanOver(const std::vector<Batch>& batches, LossOf loss_of) {
+  double err = 0.0, weight = 0.0;
   for (const Batch& b : batches) {
-    err += (net::wrapHalfTurns(-b.target).abs() * b.mask).sum().item<double>();
-    cells += b.mask.sum().item<double>();
+    const double w = b.mask.sum().item<double>();
+    err += loss_of(b).template item<double>() * w;
+    weight += w;
   }
-  return cells > 0 ? err / cells : 0.0;
+  return weight > 0 ? err / weight : 0.0;
 }
 
-// Mean wrapped L1 over every masked cell of the validation set, evaluation mode.
-double validationLoss(net::OrFieldNet& model, const std::vector<Batch>& batches) {
+// The loss of the input alone (the initial field, or following the route): what to beat.
+double identityLoss(const std::vector<Batch>& batches, const NetworkSpec& spec) {
+  return meanOver(batches, [&](const Batch& b) { return inputLoss(b, spec); });
+}
+
+// The task loss over the validation set, evaluation mode.
+double validationLoss(net::Network& model, const std::vector<Batch>& batches,
+                      const NetworkSpec& spec) {
   torch::NoGradGuard no_grad;
-  model->eval();
-  double err = 0.0, cells = 0.0;
-  for (const Batch& b : batches) {
-    const torch::Tensor e = net::wrapHalfTurns(model->forward(b.input) - b.target).abs() * b.mask;
-    err += e.sum().item<double>();
-    cells += b.mask.sum().item<double>();
-  }
-  model->train();
-  return cells > 0 ? err / cells : 0.0;
+  model.module->eval();
+  const double loss =
+      meanOver(batches, [&](const Batch& b) { return taskLoss(model.forward(b.input), b, spec); });
+  model.module->train();
+  return loss;
 }
 
 // checkpoint.pt: model, optimiser and counters in one archive, written to a temporary name and
 // renamed, so a kill leaves the previous checkpoint intact.
-Status saveCheckpoint(const std::filesystem::path& file, net::OrFieldNet& model,
+Status saveCheckpoint(const std::filesystem::path& file, torch::nn::Module& model,
                       torch::optim::AdamW& opt, long it, long samples, double wall_s) {
   try {
     torch::serialize::OutputArchive archive, optim;
-    model->save(archive);
+    model.save(archive);
     opt.save(optim);
     archive.write("optimizer", optim);
     archive.write("counters",
@@ -118,12 +97,12 @@ Status saveCheckpoint(const std::filesystem::path& file, net::OrFieldNet& model,
   return Status::ok();
 }
 
-Status loadCheckpoint(const std::filesystem::path& file, net::OrFieldNet& model,
+Status loadCheckpoint(const std::filesystem::path& file, torch::nn::Module& model,
                       torch::optim::AdamW& opt, long* it, long* samples, double* wall_s) {
   try {
     torch::serialize::InputArchive archive, optim;
     archive.load_from(file.string());
-    model->load(archive);
+    model.load(archive);
     archive.read("optimizer", optim);
     opt.load(optim);
     torch::Tensor counters;
@@ -203,6 +182,7 @@ Status prepareFolder(const TrainConfig& c, const RunFiles& f, bool resume) {
 ModelCard makeCard(const TrainConfig& c, long params) {
   ModelCard card;
   card.network = c.network;
+  if (c.network.predictsTrajectory()) card.output = kTrajectoryOutput;
   card.rows = c.data.observation.bev.geometry.rows;
   card.cols = c.data.observation.bev.geometry.cols;
   card.resolution_m = c.data.observation.bev.geometry.resolution_m;
@@ -225,18 +205,28 @@ std::vector<Batch> toBatches(const std::vector<observe::SampleTensors>& set,
   return out;
 }
 
+// The task's sample recipe: the learned field's (null, the stream's default) or the end-to-end
+// baseline's with the network's waypoints.
+std::shared_ptr<const SampleRecipe> recipeOf(const TrainConfig& c) {
+  if (!c.network.predictsTrajectory()) return nullptr;
+  TrajectorySampleParams p = c.trajectory;
+  p.waypoints = c.network.waypoints;
+  p.spacing_m = c.network.waypoint_spacing_m;
+  return trajectoryRecipe(c.data.observation, p);
+}
+
 // The state of one training run while it iterates.
 class Run {
  public:
   Run(const TrainConfig& c, const RunFiles& f, const std::function<void(const TrainProgress&)>& p)
-      : c_(c), f_(f), progress_(p), model_(c.network) {
+      : c_(c), f_(f), progress_(p), model_(net::makeTrainable(c.network)) {
     opt_ = makeOptimiser(model_, c);
   }
 
   Status begin(bool resume) {
     if (resume) {
       ORFIELD_RETURN_IF_ERROR(
-          loadCheckpoint(f_.checkpoint, model_, *opt_, &it_, &samples_, &wall_before_));
+          loadCheckpoint(f_.checkpoint, *model_.module, *opt_, &it_, &samples_, &wall_before_));
       auto log = readLog(f_.log, it_);
       if (!log) return log.status();
       log_ = std::move(*log);
@@ -255,18 +245,19 @@ class Run {
     if (!train_seqs) return train_seqs.status();
     auto val_seqs = recordTowns({c_.validation}, cache, log);
     if (!val_seqs) return val_seqs.status();
-    auto val =
-        SampleStream::fixedSet(c_.data, *val_seqs, c_.validation_samples, c_.validation_seed);
+    const auto recipe = recipeOf(c_);
+    auto val = SampleStream::fixedSet(c_.data, *val_seqs, c_.validation_samples, c_.validation_seed,
+                                      recipe);
     if (!val) return val.status().withContext("validation town " + c_.validation.name());
     validation_ = toBatches(*val, c_.network, c_.batch_size);
-    identity_val_ = identityLoss(validation_);
-    say("validation set: " + std::to_string(val->size()) +
-        " samples; loss of the initial field "
-        "itself (delta = 0): " +
-        std::to_string(identity_val_));
+    identity_val_ = identityLoss(validation_, c_.network);
+    say("validation set: " + std::to_string(val->size()) + " samples; loss of the input alone (" +
+        (c_.network.predictsTrajectory() ? "following the OSM route window"
+                                         : "the initial field itself, delta = 0") +
+        "): " + std::to_string(identity_val_));
     SampleStreamParams p = c_.data;
     p.seed = c_.seed * 7919u + static_cast<std::uint64_t>(it_);  // a fresh stream on resume
-    auto stream = SampleStream::start(p, *train_seqs);
+    auto stream = SampleStream::start(p, *train_seqs, recipe);
     if (!stream) return stream.status();
     stream_ = std::move(*stream);
     return Status::ok();
@@ -274,7 +265,7 @@ class Run {
 
   // Iterates until the end or a stop request; checkpoints on the way.
   core::Expected<bool> loop(const std::atomic<bool>* stop) {
-    model_->train();
+    model_.module->train();
     torch::set_num_threads(c_.threads);
     window_start_ = Clock::now();
     run_start_ = Clock::now();
@@ -297,20 +288,22 @@ class Run {
     s.iteration = it_;
     s.finished = finished;
     long params = 0;
-    for (const auto& p : model_->parameters()) params += p.numel();
+    for (const auto& p : model_.module->parameters()) params += p.numel();
     s.card = makeCard(c_, params);
     TrainingRecord& t = s.card.training;
     t.iterations = it_;
     t.samples = samples_;
     t.final_train_loss = last_loss_;
-    t.final_val_loss = last_val_ >= 0 ? last_val_ : validationLoss(model_, validation_);
+    t.final_val_loss = last_val_ >= 0 ? last_val_ : validationLoss(model_, validation_, c_.network);
     t.identity_val_loss = identity_val_;
     t.wall_s = wall();
     t.samples_per_s = t.wall_s > 0 ? static_cast<double>(samples_) / t.wall_s : 0.0;
     t.command = command_line;
     if (finished) {
       try {
-        torch::save(model_, f_.model.string());
+        torch::serialize::OutputArchive archive;
+        model_.module->save(archive);
+        archive.save_to(f_.model.string());
       } catch (const std::exception& e) {
         return core::ioError("cannot write " + f_.model.string() + ": " + e.what());
       }
@@ -333,12 +326,12 @@ class Run {
     const Batch b = toBatch(samples, c_.network);
     lr_ = setPolyLr(*opt_, c_, it_);
     opt_->zero_grad();
-    const torch::Tensor loss = net::wrappedL1(model_->forward(b.input), b.target, b.mask);
+    const torch::Tensor loss = taskLoss(model_.forward(b.input), b, c_.network);
     if (!std::isfinite(loss.item<double>())) {
       return core::internalError("the loss is not finite at iteration " + std::to_string(it_));
     }
     loss.backward();
-    torch::nn::utils::clip_grad_norm_(model_->parameters(), c_.grad_clip);
+    torch::nn::utils::clip_grad_norm_(model_.module->parameters(), c_.grad_clip);
     opt_->step();
     window_loss_ += loss.item<double>();
     ++window_steps_;
@@ -366,7 +359,7 @@ class Run {
                      {"data_wait_share", p.data_wait_share},
                      {"wall_s", wall()}};
     if (it_ % c_.validate_every == 0 || it_ == c_.iterations) {
-      last_val_ = validationLoss(model_, validation_);
+      last_val_ = validationLoss(model_, validation_, c_.network);
       r["val_loss"] = last_val_;
     }
     p.val_loss = last_val_;
@@ -385,7 +378,8 @@ class Run {
   }
 
   Status checkpoint() {
-    ORFIELD_RETURN_IF_ERROR(saveCheckpoint(f_.checkpoint, model_, *opt_, it_, samples_, wall()));
+    ORFIELD_RETURN_IF_ERROR(
+        saveCheckpoint(f_.checkpoint, *model_.module, *opt_, it_, samples_, wall()));
     return writeLossCurve(log_, f_.curve, c_.name);
   }
 
@@ -403,7 +397,7 @@ class Run {
   const TrainConfig& c_;
   const RunFiles& f_;
   const std::function<void(const TrainProgress&)>& progress_;
-  net::OrFieldNet model_;
+  net::Network model_;
   std::unique_ptr<torch::optim::AdamW> opt_;
   std::unique_ptr<SampleStream> stream_;
   std::vector<Batch> validation_;
@@ -438,20 +432,20 @@ std::vector<double> overfit(const NetworkSpec& spec,
                             const std::vector<observe::SampleTensors>& samples, int steps,
                             double lr, std::uint64_t seed) {
   torch::manual_seed(seed);
-  net::OrFieldNet model(spec);
+  net::Network model = net::makeTrainable(spec);
   TrainConfig c;
   c.lr = lr;
   c.head_lr = lr;
   auto opt = makeOptimiser(model, c);
   const Batch b = toBatch(samples, spec);
   std::vector<double> losses;
-  model->train();
+  model.module->train();
   for (int i = 0; i < steps; ++i) {
     opt->zero_grad();
-    const torch::Tensor loss = net::wrappedL1(model->forward(b.input), b.target, b.mask);
+    const torch::Tensor loss = taskLoss(model.forward(b.input), b, spec);
     losses.push_back(loss.item<double>());
     loss.backward();
-    torch::nn::utils::clip_grad_norm_(model->parameters(), c.grad_clip);
+    torch::nn::utils::clip_grad_norm_(model.module->parameters(), c.grad_clip);
     opt->step();
   }
   return losses;
@@ -460,15 +454,13 @@ std::vector<double> overfit(const NetworkSpec& spec,
 double measureTrainingThroughput(const NetworkSpec& spec, int rows, int cols, int batch_size,
                                  int steps, int threads) {
   torch::set_num_threads(threads);
-  net::OrFieldNet model(spec);
-  torch::optim::AdamW opt(model->parameters(), torch::optim::AdamWOptions(1e-3));
-  const torch::Tensor x = torch::rand({batch_size, spec.inputChannels(), rows, cols});
-  const torch::Tensor t = torch::rand({batch_size, 1, rows, cols}) * 2 - 1;
-  const torch::Tensor m = torch::ones({batch_size, 1, rows, cols});
+  net::Network model = net::makeTrainable(spec);
+  torch::optim::AdamW opt(model.module->parameters(), torch::optim::AdamWOptions(1e-3));
+  const Batch b = randomBatch(spec, rows, cols, batch_size);
   const auto t0 = Clock::now();
   for (int i = 0; i < steps; ++i) {
     opt.zero_grad();
-    net::wrappedL1(model->forward(x), t, m).backward();
+    taskLoss(model.forward(b.input), b, spec).backward();
     opt.step();
   }
   return steps * batch_size / secondsSince(t0);

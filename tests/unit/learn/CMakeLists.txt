@@ -6,4 +6,5 @@ orfield_add_test(learn_test SOURCES
   overfit_test.cpp
   train_config_test.cpp
   shipped_model_test.cpp
+  trajectory_test.cpp
   LINK orfield::learn)

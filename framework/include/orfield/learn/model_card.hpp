@@ -1,4 +1,5 @@
-// ModelCard: the JSON beside a DeepOrField weights file (<model>.json next to <model>.pt). It
+// ModelCard: the JSON beside a weights file (<model>.json next to <model>.pt) of a DeepOrField
+// network or of the end-to-end baseline (NetworkSpec::predictsTrajectory()). It
 // says what the network is (NetworkSpec), which grid and input channels it expects (cells, m),
 // how inputs are normalised, and how it was trained (towns, iterations, losses, the command), so
 // a field source can refuse a model that does not fit its observation before running it.
@@ -21,9 +22,13 @@ struct ORFIELD_API TrainingRecord {
   long iterations = 0;
   long samples = 0;
   int batch_size = 0;
-  double final_train_loss = 0.0;   // mean wrapped L1 over the last log window [half-turns]
-  double final_val_loss = 0.0;     // on the validation set [half-turns]
-  double identity_val_loss = 0.0;  // the initial field itself (delta = 0) on the same set
+  // Losses: fields, mean wrapped L1 [half-turns]; trajectories, mean absolute waypoint
+  // coordinate error [m].
+  double final_train_loss = 0.0;  // over the last log window
+  double final_val_loss = 0.0;    // on the validation set
+  // the same loss of the input alone on the same set: the initial field itself (delta = 0), or
+  // the waypoints of the OSM route window followed from its matched point
+  double identity_val_loss = 0.0;
   double wall_s = 0.0;
   double samples_per_s = 0.0;
   std::string command;  // the command line that made the model

@@ -1,7 +1,9 @@
-// SampleStream: training samples for the learned field, made on background threads while the
-// optimiser runs. Simulated towns are recorded once as KITTI-layout sequences (the recorder), a
-// pool of frames (partial BEV, full free space, blind cells) is kept in memory and refreshed, and
-// each sample is a fresh label draw (route between frontiers, noise, augmentation) on a pool frame.
+// SampleStream: training samples, made on background threads while the optimiser runs.
+// Simulated towns are recorded once as KITTI-layout sequences (the recorder), a pool of loaded
+// frames is kept in memory and refreshed, and each sample is a fresh draw on a pool frame. What a
+// frame holds and how a sample is drawn is the task's SampleRecipe (sample_recipe.hpp): the
+// learned field's (partial BEV, full free space, blind cells; a route between frontiers, noise,
+// augmentation) unless another is given.
 #pragma once
 
 #include <atomic>
@@ -14,6 +16,7 @@
 
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
+#include "orfield/learn/sample_recipe.hpp"
 #include "orfield/observe/dataset_format.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/training_labels.hpp"
@@ -53,14 +56,16 @@ ORFIELD_API core::Expected<std::vector<std::filesystem::path>> recordTowns(
 struct SampleStreamStats {
   std::uint64_t frames = 0;         // frames loaded into the pool
   std::uint64_t samples = 0;        // samples handed out
-  std::uint64_t without_route = 0;  // label draws that found no route (redrawn)
+  std::uint64_t without_route = 0;  // draws that gave no sample, e.g. no route (redrawn)
 };
 
 class ORFIELD_API SampleStream {
  public:
-  // Opens the recorded sequences and starts the workers.
+  // Opens the recorded sequences and starts the workers. recipe: null = the learned field's
+  // (params.observation, params.labels, params.full_scans).
   static core::Expected<std::unique_ptr<SampleStream>> start(
-      const SampleStreamParams& params, const std::vector<std::filesystem::path>& sequences);
+      const SampleStreamParams& params, const std::vector<std::filesystem::path>& sequences,
+      std::shared_ptr<const SampleRecipe> recipe = nullptr);
   ~SampleStream();
   SampleStream(const SampleStream&) = delete;
   SampleStream& operator=(const SampleStream&) = delete;
@@ -73,7 +78,7 @@ class ORFIELD_API SampleStream {
   // sequences, params and seed (the validation set).
   static core::Expected<std::vector<observe::SampleTensors>> fixedSet(
       const SampleStreamParams& params, const std::vector<std::filesystem::path>& sequences,
-      int count, std::uint64_t seed);
+      int count, std::uint64_t seed, std::shared_ptr<const SampleRecipe> recipe = nullptr);
 
   struct Impl;
 

@@ -1,6 +1,8 @@
-// Trainer: `orfield train`. Trains a DeepOrField network on samples from simulated towns
-// (SampleStream, made on worker threads while the optimiser runs): AdamW, the poly learning-rate
-// schedule and gradient clipping of the method reference §4.5, the wrapped L1 loss of §4.4. A run
+// Trainer: `orfield train`. Trains a DeepOrField network, or the end-to-end baseline when the
+// network is a trajectory_cnn, on samples from simulated towns (SampleStream with the task's
+// recipe, made on worker threads while the optimiser runs): AdamW, the poly learning-rate
+// schedule and gradient clipping of the method reference §4.5, the wrapped L1 loss of §4.4 (the
+// waypoint L1 loss for trajectories). One loop, one run folder layout for both. A run
 // folder holds config.yaml, train.jsonl, loss.png, checkpoint.pt (every N iterations and on a
 // stop request) and, at the end, model.pt with its card model.json.
 #pragma once
@@ -21,8 +23,9 @@ namespace orfield::learn {
 struct ORFIELD_API TrainConfig {
   std::string name = "deeporfield";
   NetworkSpec network;
-  SampleStreamParams data;  // towns, observation grid, labels, pool, workers
-  TownSpec validation;      // never one of the training towns
+  SampleStreamParams data;            // towns, observation grid, labels, pool, workers
+  TrajectorySampleParams trajectory;  // trajectory_cnn only (waypoints come from `network`)
+  TownSpec validation;                // never one of the training towns
   int validation_samples = 24;
   std::uint64_t validation_seed = 12345;
   long iterations = 6000;
@@ -42,7 +45,8 @@ struct ORFIELD_API TrainConfig {
 
   core::Status validate() const;
   // Sections: name, seed, network, data (towns, validation, validation_samples, pool_frames,
-  // uses_per_frame, workers, full_scans, town_cache), observation, labels, optimiser
+  // uses_per_frame, workers, full_scans, town_cache), observation, labels, trajectory
+  // (mirror_probability, route_shift_m, route_rotate_deg, min_future_m), optimiser
   // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip), run (threads,
   // log_every, validate_every, checkpoint_every). Paths resolve against the file's folder.
   static core::Expected<TrainConfig> fromFile(const std::filesystem::path& file);

@@ -13,11 +13,17 @@
 
 namespace orfield::observe {
 
+// The target is the task's: a field sample (the learned field) fills target_angle and mask; a
+// trajectory sample (the end-to-end baseline) fills the waypoint vectors instead. Only field
+// samples are written to files.
 struct SampleTensors {
   int rows = 0, cols = 0;
-  std::vector<float> input;         // 6 * rows * cols
-  std::vector<float> target_angle;  // rows * cols
-  std::vector<float> mask;          // rows * cols
+  std::vector<float> input;            // 6 * rows * cols
+  std::vector<float> target_angle;     // rows * cols
+  std::vector<float> mask;             // rows * cols
+  std::vector<float> waypoints;        // K x 2: the driven future, body frame (x, y) [m]
+  std::vector<float> waypoint_valid;   // K: 1 where the driven future reaches waypoint k
+  std::vector<float> route_waypoints;  // K x 2: the OSM route window followed the same way [m]
 };
 
 ORFIELD_API SampleTensors toTensors(const TrainingSample& sample);

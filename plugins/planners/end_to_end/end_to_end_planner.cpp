@@ -1,0 +1,90 @@
+// end_to_end (En.): the paper's end-to-end baseline (after Xu et al. 2022). A trained network
+// (learn::TrajectoryModel) reads the BEV of the scan and the OSM route rasters and predicts the
+// future path directly as K waypoints; no field, no search. Field-free, like Mo.
+#include <chrono>
+
+#include "orfield/learn/shipped_model.hpp"
+#include "orfield/learn/trajectory_model.hpp"
+#include "orfield/plugin/register.hpp"
+
+namespace orfield_end_to_end {
+
+using orfield::core::Status;
+using orfield::plugin::PlanStatus;
+
+class EndToEndPlanner : public orfield::plugin::Planner {
+ public:
+  Status configure(const orfield::plugin::PluginContext& context) override {
+    threads_ = context.params["threads"].as<int>();
+    if (threads_ < 1 || threads_ > 64) {
+      return orfield::core::invalidArgument("end_to_end: threads = " + std::to_string(threads_) +
+                                            " must be in [1, 64]");
+    }
+    std::filesystem::path file = context.params["model"].as<std::string>();
+    if (file.empty()) {
+      auto shipped = orfield::learn::shippedModelPath(orfield::learn::kShippedTrajectoryModelName);
+      if (!shipped) return shipped.status().withContext("end_to_end");
+      file = *shipped;
+    } else if (file.is_relative() && !context.config_dir.empty()) {
+      file = context.config_dir / file;
+    }
+    auto model = orfield::learn::TrajectoryModel::load(file);
+    if (!model) return model.status().withContext("end_to_end: model");
+    model_ = std::make_unique<orfield::learn::TrajectoryModel>(std::move(*model));
+    return Status::ok();
+  }
+
+  Status plan(const orfield::plugin::PlanRequest& request,
+              orfield::plugin::PlanResult* result) override {
+    if (result == nullptr) return orfield::core::invalidArgument("result must not be null");
+    const auto t0 = std::chrono::steady_clock::now();
+    result->debug = {};
+    result->debug.status = PlanStatus::kInvalidInput;
+    ORFIELD_RETURN_IF_ERROR(checkInput(request));
+    auto path = model_->predictPath(*request.observation, threads_);
+    if (!path) return path.status().withContext("end_to_end");
+    result->path = fromStart(*path, request.start);
+    result->debug.status = PlanStatus::kExactSolution;
+    result->debug.iterations = 1;
+    result->debug.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    result->debug.note = "predicted " + std::to_string(path->size() - 1) + " waypoints";
+    return Status::ok();
+  }
+
+ private:
+  Status checkInput(const orfield::plugin::PlanRequest& request) const {
+    if (!model_) return orfield::core::failedPrecondition("end_to_end: plan() before configure()");
+    if (request.observation == nullptr) {
+      return orfield::core::invalidArgument("end_to_end needs the observation (BEV and route)");
+    }
+    if (request.observation->route_window.empty()) {
+      return orfield::core::failedPrecondition(
+          "end_to_end: the observation has no route window (no OSM route near the ego)");
+    }
+    const orfield::core::Pose2& s = request.start;
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) {
+      return orfield::core::invalidArgument("end_to_end: the start pose is not finite");
+    }
+    return Status::ok();
+  }
+
+  // The network predicts from the ego origin; a request that starts elsewhere gets the path
+  // moved onto its start pose (ego frame).
+  static orfield::core::Path fromStart(const orfield::core::Path& ego_path,
+                                       const orfield::core::Pose2& start) {
+    orfield::core::Path out;
+    for (const auto& p : ego_path.points) {
+      out.points.push_back(start.translation() + start.rotation() * p);
+    }
+    return out;
+  }
+
+  int threads_ = 1;
+  std::unique_ptr<orfield::learn::TrajectoryModel> model_;
+};
+
+}  // namespace orfield_end_to_end
+
+ORFIELD_REGISTER_PLANNER(orfield_end_to_end::EndToEndPlanner, "end_to_end",
+                         "En.: the end-to-end baseline, waypoints predicted from BEV and route");
