@@ -19,6 +19,9 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # tools used by the test suite
   python3 python3-yaml universal-ctags
+  # the Slurm integration test (tests/integration/slurm_test.sh runs its own one-node cluster;
+  # Debian may also enable the packages' system services, which need /etc/slurm/slurm.conf)
+  slurm-wlm munge
 )
 
 missing=()

@@ -32,3 +32,12 @@ set_tests_properties(
   cli.ablate_writes_results_and_resumes cli.ablate_rejects_bad_input_with_clear_errors
   cli.drive_smoke_writes_the_report_and_resumes
   PROPERTIES WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+# A one-node Slurm cluster on loopback (slurm_test.sh): skipped with the reason where Slurm
+# cannot run (no slurm-wlm/munge, not root), which ORFIELD_REQUIRE_SLURM=1 makes a failure.
+foreach(_case array_merge cancel_resume)
+  add_test(NAME slurm.${_case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh" ${_case} "${_cli}")
+  set_tests_properties(slurm.${_case} PROPERTIES LABELS integration TIMEOUT 240
+                       SKIP_RETURN_CODE 77 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                       ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+endforeach()

@@ -56,7 +56,7 @@ case "$case_name" in
     expect "$(cat "$tmp/runs/latest/results.csv")" "planner,Straight,template,exact_solution,41,20"
     ;;
   help)
-    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run" "ablate" "merge" "route-error" "drive"; do
+    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run" "ablate" "merge" "route-error" "drive" "slurm"; do
       # shellcheck disable=SC2086
       out=$("$cli" $sub --help) || fail "--help of '$sub' exited $?"
       expect "$out" "Examples:"

@@ -20,6 +20,7 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/result_sink.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ablation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/merge.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/slurm_jobs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/robustness.cpp
   ${CMAKE_CURRENT_LIST_DIR}/drive_settings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/drive.cpp
