@@ -4,6 +4,8 @@
 //   build/bench/bin/planners_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
+#include <any>
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -131,6 +133,46 @@ void ceresSmoothed(benchmark::State& state, const char* base) {
   runPlanner(state, "ceres_smoothed", p);
 }
 
+// The segmentation baseline (Se.) on one frame as a run sees it: the left-turn free space, a BEV
+// observed within 25 m of the ego (blind beyond: frontiers where the road leaves the view, not
+// only at the grid edge), the frame's time advancing 0.1 s per call and the runner's state slot,
+// so the change term works on a full 2.1 s window.
+void segmentation(benchmark::State& state) {
+  auto planner = makePlanner("segmentation", {}, "Se");
+  if (!planner) {
+    state.SkipWithError("plugin 'segmentation' not built in " ORFIELD_PLUGIN_BUILD_DIR);
+    return;
+  }
+  orfield::core::Observation obs = scene().observation;
+  obs.bev = orfield::core::Grid<std::array<float, 3>>(obs.geometry, {0.f, 0.f, 0.f});
+  for (int r = 0; r < obs.geometry.rows; ++r) {
+    for (int c = 0; c < obs.geometry.cols; ++c) {
+      if (obs.geometry.centreOf({r, c}).norm() < 25.0) obs.bev.at(r, c) = {0.3f, 0.4f, 0.5f};
+    }
+  }
+  auto frame = std::make_shared<orfield::core::Frame>();
+  std::any slot;
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  request.time_budget_ms = 1000.0;
+  request.seed = 1;
+  request.state = &slot;
+  orfield::plugin::PlanResult result;
+  for (auto _ : state) {
+    frame->stamp_s += 0.1;
+    obs.frame = frame;
+    const auto status = planner->plan(request, &result);
+    if (!status.isOk()) {
+      state.SkipWithError(status.toString().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(result.path.points.data());
+  }
+  state.counters["iterations"] = result.debug.iterations;
+  state.counters["path_m"] = result.path.lengthM();
+  state.counters["end_y_m"] = result.path.empty() ? 0.0 : result.path.points.back().y();
+}
+
 // Building the benchmark field: the 15 x 15 filter alone (a framework helper).
 void uniformFilter15(benchmark::State& state) {
   const auto raw = orfield::plan::leftTurnField(scene().geometry);
@@ -170,6 +212,7 @@ BENCHMARK_CAPTURE(ceresSmoothed, Bez, "Bez")
 BENCHMARK_CAPTURE(ceresSmoothed, RRT, "RRT")
     ->Name("ceres_smoothed/RRT/400x400")
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(segmentation)->Name("segmentation/400x400")->Unit(benchmark::kMillisecond);
 BENCHMARK(uniformFilter15)->Name("uniformFilter/15x15/400x400")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -55,6 +55,10 @@ class FrameEvaluator {
   std::vector<ResultRecord> evaluate(observe::Observer& observer,
                                      const std::shared_ptr<const core::Frame>& frame,
                                      const PoseHistory& past) {
+    if (frame->sequence != sequence_) {  // the planners' history ends with its sequence
+      states_.clear();
+      sequence_ = frame->sequence;
+    }
     const core::Pose2 ego = core::toPose2(frame->pose);
     std::vector<ResultRecord> rows = blankRows(*frame, ego);
     const auto t_obs = Clock::now();
@@ -130,7 +134,8 @@ class FrameEvaluator {
     }
     PlanOutcome plan = planOn(*setup_.plugins.planner(row->planner), obs, fr ? &fr->field : nullptr,
                               setup_.settings.time_budget_ms,
-                              experiment_.seed + static_cast<std::uint64_t>(frame.index));
+                              experiment_.seed + static_cast<std::uint64_t>(frame.index),
+                              states_.of(row->field, row->planner));
     row->times.plan_ms = plan.ms;
     if (!plan.status.isOk()) {
       row->status = "failed";
@@ -156,6 +161,8 @@ class FrameEvaluator {
   RunViz& viz_;
   spdlog::logger& logger_;
   double viz_ms_ = 0.0;
+  PairStates states_;     // PlanRequest::state per (field, planner), cleared per sequence
+  std::string sequence_;  // the sequence the states belong to
 };
 
 core::Status checkGroundTruth(const config::Experiment& experiment, const RunSetup& setup,

@@ -1,6 +1,7 @@
 #include "orfield/pipeline/drive.hpp"
 
 #include <algorithm>
+#include <any>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -182,6 +183,7 @@ class DriveLoop {
   core::Status runCycles(plugin::Driver& driver, const DriveUnit& unit, DriveTally* tally,
                          CycleTally* cycles, DriveRecord* rec) {
     observe::Observer observer(setup_.observation);
+    std::any planner_state;  // the method's PlanRequest::state, empty at the start of each drive
     FrameStream stream(driver, shared_logger_);
     rec->end = "time_limit";
     for (;;) {
@@ -198,7 +200,7 @@ class DriveLoop {
         break;
       }
       if (frame->stamp_s >= settings_.time_limit_s) break;
-      ORFIELD_RETURN_IF_ERROR(planCycle(driver, unit, frame, observer, cycles));
+      ORFIELD_RETURN_IF_ERROR(planCycle(driver, unit, frame, observer, &planner_state, cycles));
     }
     return core::Status::ok();
   }
@@ -207,7 +209,7 @@ class DriveLoop {
   // time it becomes available.
   core::Status planCycle(plugin::Driver& driver, const DriveUnit& unit,
                          const std::shared_ptr<core::Frame>& frame, observe::Observer& observer,
-                         CycleTally* cycles) {
+                         std::any* planner_state, CycleTally* cycles) {
     const auto& [field_id, planner_id] = setup_.pairs[unit.pair];
     const auto t0 = Clock::now();
     auto obs = observer.observe(frame);
@@ -219,9 +221,10 @@ class DriveLoop {
       const FrameFields fields = computeFields(setup_.plugins, ids, obs.value(), where, logger_);
       const FieldResult* fr = fieldOf(fields, field_id);
       if (!fr || fr->status.isOk()) {
-        PlanOutcome plan = planOn(*setup_.plugins.planner(planner_id), obs.value(),
-                                  fr ? &fr->field : nullptr, setup_.settings.time_budget_ms,
-                                  experiment_.seed + static_cast<std::uint64_t>(frame->index));
+        PlanOutcome plan =
+            planOn(*setup_.plugins.planner(planner_id), obs.value(), fr ? &fr->field : nullptr,
+                   setup_.settings.time_budget_ms,
+                   experiment_.seed + static_cast<std::uint64_t>(frame->index), planner_state);
         if (plan.status.isOk()) path = std::move(plan.result.path);
       }
     }

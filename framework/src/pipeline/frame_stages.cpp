@@ -24,17 +24,27 @@ const FieldResult* fieldOf(const FrameFields& fields, const std::string& id) {
 }
 
 PlanOutcome planOn(plugin::Planner& planner, const core::Observation& observation,
-                   const core::OrField* field, double time_budget_ms, std::uint64_t seed) {
+                   const core::OrField* field, double time_budget_ms, std::uint64_t seed,
+                   std::any* state) {
   plugin::PlanRequest request;
   request.observation = &observation;
   request.field = field;
   request.time_budget_ms = time_budget_ms;
   request.seed = seed;
+  request.state = state;
   PlanOutcome out;
   const auto t0 = Clock::now();
   out.status = planner.plan(request, &out.result);
   out.ms = msSince(t0);
   return out;
+}
+
+std::any* PairStates::of(const std::string& field, const std::string& planner) {
+  return &slots_[{field, planner}];
+}
+
+void PairStates::clear() {
+  for (auto& [key, slot] : slots_) slot.reset();
 }
 
 }  // namespace orfield::pipeline

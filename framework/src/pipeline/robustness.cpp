@@ -148,6 +148,7 @@ void planOneRotation(const config::Experiment& experiment, const RunSetup& setup
                      std::vector<Row>* rows) {
   const std::string where = "robustness: " + fmt::format("{}", angle_deg) + " deg";
   const FrameFields fields = computeFields(setup.plugins, setup.field_ids, obs, where, logger);
+  PairStates states;  // every case starts without history: one slot per pair, empty
   for (std::size_t m = 0; m < setup.pairs.size(); ++m) {
     Row row{angle_deg, m, "", {}, {}};
     const FieldResult* fr = fieldOf(fields, setup.pairs[m].first);
@@ -158,7 +159,8 @@ void planOneRotation(const config::Experiment& experiment, const RunSetup& setup
     }
     PlanOutcome plan =
         planOn(*setup.plugins.planner(setup.pairs[m].second), obs, fr ? &fr->field : nullptr,
-               setup.settings.time_budget_ms, experiment.seed + static_cast<std::uint64_t>(k));
+               setup.settings.time_budget_ms, experiment.seed + static_cast<std::uint64_t>(k),
+               states.of(setup.pairs[m].first, setup.pairs[m].second));
     if (!plan.status.isOk()) {
       logger.warn("{}: {}: {}", where, setup.methodName(m), plan.status.toString());
       row.status = "failed";

@@ -311,5 +311,39 @@ TEST_F(AblationTest, OnlyNamesThatMatchNothingAreRejected) {
   EXPECT_NE(bad.status().message().find("Ne/Bez"), std::string::npos);
 }
 
+// The runner hands each pair its own PlanRequest::state across the frames of a sequence: Se.
+// (segmentation, temporal window 2.1 s) sees one more past choice per evaluated frame, and with a
+// frame stride only the choices of the evaluated frames.
+TEST_F(AblationTest, EachPairKeepsItsPlannerStateAcrossTheFramesOfASequence) {
+  const config::Experiment e = load(
+      "name: state\nseed: 3\n"
+      "driver: {plugin: sim, seed: 5, frames: 6, ground_truth: true}\n"
+      "observation: {free_space: labels}\n"
+      "planners:\n  Se: {plugin: segmentation}\n  Se2: {plugin: segmentation}\n"
+      "ablation: [[none, Se], [none, Se2]]\n");
+  auto history = [](const ResultRecord& r) {
+    const std::size_t at = r.message.find("history ");
+    return at == std::string::npos ? -1 : std::stoi(r.message.substr(at + 8));
+  };
+  auto dense = run(e, "dense");
+  ASSERT_TRUE(dense.hasValue()) << dense.status().message();
+  auto rows = readRecords(root_ / "dense" / "metrics.jsonl");
+  ASSERT_TRUE(rows.hasValue()) << rows.status().message();
+  ASSERT_EQ(rows->records.size(), 12u);
+  for (const ResultRecord& r : rows->records) {
+    EXPECT_EQ(history(r), r.frame) << r.planner << " frame " << r.frame << ": " << r.message;
+  }
+  AblationOptions strided;
+  strided.frames = FrameSelection::parse("0:6:2").value();  // 0.2 s apart
+  auto sparse = run(e, "strided", strided);
+  ASSERT_TRUE(sparse.hasValue()) << sparse.status().message();
+  rows = readRecords(root_ / "strided" / "metrics.jsonl");
+  ASSERT_TRUE(rows.hasValue()) << rows.status().message();
+  ASSERT_EQ(rows->records.size(), 6u);
+  for (const ResultRecord& r : rows->records) {
+    EXPECT_EQ(history(r), r.frame / 2) << r.planner << " frame " << r.frame << ": " << r.message;
+  }
+}
+
 }  // namespace
 }  // namespace orfield::pipeline

@@ -2,11 +2,14 @@
 // methods use is computed once on the frame's observation (ego frame, the observation's grid) and
 // shared by every planner on it; then each planner is called on its field with the run's time
 // budget and the frame's seed. Failures are values: a failed field or plan is the row's status,
-// never the run's.
+// never the run's. A planner's state across frames (PlanRequest::state) lives in the runner's
+// PairStates, one slot per (field, planner) pair, cleared where a sequence, drive or robustness
+// case starts.
 #pragma once
 
 #include <spdlog/logger.h>
 
+#include <any>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -43,9 +46,21 @@ struct PlanOutcome {
   double ms = 0.0;            // wall time of the plan() call
 };
 
-// One planner call on one field (null = field-free) of the frame.
+// One planner call on one field (null = field-free) of the frame; `state` is the pair's slot
+// (null = no history kept).
 ORFIELD_API PlanOutcome planOn(plugin::Planner& planner, const core::Observation& observation,
                                const core::OrField* field, double time_budget_ms,
-                               std::uint64_t seed);
+                               std::uint64_t seed, std::any* state = nullptr);
+
+// The planners' per-pair scratch slots of one runner, keyed by (field id, planner id). `of`
+// creates an empty slot on first use; `clear` empties every slot (a new sequence, drive or case).
+class ORFIELD_API PairStates {
+ public:
+  std::any* of(const std::string& field, const std::string& planner);
+  void clear();
+
+ private:
+  std::map<std::pair<std::string, std::string>, std::any> slots_;
+};
 
 }  // namespace orfield::pipeline

@@ -1,8 +1,17 @@
 // Planner: a plugin that plans a local path from the ego pose, usually along an OrField.
 // Every planner is anytime: it returns its best path when `time_budget_ms` runs out, and fills a
 // typed debug record that the evaluator logs and the viz code draws.
+//
+// State across frames: a planner that needs its own past (the segmentation baseline's temporal
+// window) keeps it in `PlanRequest::state`, a scratch slot the runner owns, one per (field,
+// planner) pair, cleared (reset to an empty std::any) at the start of each sequence, each drive
+// and each robustness case. The planner stores whatever type it likes there; it must treat an
+// empty slot, or one holding another type, as "no history". A null `state` means the caller
+// keeps no history (a one-off call): the planner then plans as on the first frame. Nothing else
+// may carry state between calls: an instance is shared by every pair that names it.
 #pragma once
 
+#include <any>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -34,6 +43,7 @@ struct PlanRequest {
   core::Pose2 start;                               // ego frame: usually the origin, yaw 0
   double time_budget_ms = 100.0;
   std::uint64_t seed = 0;
+  std::any* state = nullptr;  // per-pair scratch across frames, owned and cleared by the runner
 };
 
 struct PlanDebug {
