@@ -48,6 +48,7 @@ core::Status checkTasks(const std::string& tasks, int shards) {
     const std::string last = dash == std::string::npos ? first : item.substr(dash + 1);
     if (!digitsOnly(first) || !digitsOnly(last))
       return bad("expected indices like 1 or 0,2 or 3-5");
+    if (first.size() > 9 || last.size() > 9) return bad("index " + item + " is too large");
     if (std::stol(first) > std::stol(last)) return bad("range " + item + " runs backwards");
     if (std::stol(last) >= shards) {
       return bad("task " + last + " is not below --shards " + std::to_string(shards));

@@ -119,6 +119,8 @@ TEST(SlurmJobs, RefusesBadSpecsNamingTheOption) {
   expectError(s, "task 3 is not below --shards 3");
   s.tasks = "x";
   expectError(s, "--tasks 'x'");
+  s.tasks = "99999999999999999999";
+  expectError(s, "is too large");
   s = spec(dir);
   s.tasks = "0,1-2";
   s.time_limit = "1-00:00:00";
