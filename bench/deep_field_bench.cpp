@@ -1,8 +1,10 @@
-// DeepOrField benchmarks: inference of the shipped model on the paper's 400 x 400 observation
-// (2 threads, the deep plugin's default), a whole demo frame with DOr./Bez (observation, learned
-// field, Field-Bezier), and training throughput (samples/s, one thread) of the lean and the
-// paper-size network. deep_field_glibc_bench is the same program with glibc's malloc (tuned as
-// the CLI tunes it) instead of jemalloc: the allocator comparison of docs/deep-field.md.
+// Benchmarks of the learned models: DeepOrField inference of the shipped model on the paper's
+// 400 x 400 observation (1 and 2 threads), a whole demo frame with DOr./Bez (observation, learned
+// field, Field-Bezier), the end-to-end baseline (En.: the shipped end_to_end model's inference
+// and its planner call on the demo frame), and training throughput (samples/s, one thread) of
+// the lean, the paper-size and the end-to-end network. deep_field_glibc_bench is the same program
+// with glibc's malloc (tuned as the CLI tunes it) instead of jemalloc: the allocator comparison of
+// docs/deep-field.md.
 //   build/bench/bin/deep_field_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
@@ -10,6 +12,7 @@
 #include "orfield/learn/field_model.hpp"
 #include "orfield/learn/shipped_model.hpp"
 #include "orfield/learn/trainer.hpp"
+#include "orfield/learn/trajectory_model.hpp"
 #include "orfield/log/logging.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/plugin/plugin_host.hpp"
@@ -120,6 +123,51 @@ BENCHMARK(deepBezierFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The end-to-end baseline's network alone on the demo frame's input.
+void endToEndInference(benchmark::State& state) {
+  auto path = orfield::learn::shippedModelPath(orfield::learn::kShippedTrajectoryModelName);
+  if (!path) return state.SkipWithError(path.status().message().c_str());
+  auto model = orfield::learn::TrajectoryModel::load(*path);
+  if (!model) return state.SkipWithError(model.status().message().c_str());
+  orfield::observe::Observer observer({});
+  const core::Observation obs = observe(observer);
+  auto input = model->inputOf(obs);
+  if (!input) return state.SkipWithError(input.status().message().c_str());
+  for (auto _ : state) {
+    auto w = model->predictWaypoints(*input, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(w);
+  }
+}
+BENCHMARK(endToEndInference)
+    ->Name("end_to_end/inference/400x400/threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The end_to_end planner's call as `orfield ablate` makes it (input stacking and the network).
+void endToEndPlan(benchmark::State& state) {
+  if (demoFrame().frames.empty()) return state.SkipWithError("no demo frames");
+  YAML::Node p;
+  p["threads"] = static_cast<int>(state.range(0));
+  auto planner = host().createPlanner("end_to_end", context("end_to_end", "En", p));
+  if (!planner) return state.SkipWithError(planner.status().message().c_str());
+  orfield::observe::Observer observer({});
+  const core::Observation obs = observe(observer);
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  for (auto _ : state) {
+    orfield::plugin::PlanResult result;
+    benchmark::DoNotOptimize((*planner)->plan(request, &result));
+  }
+}
+BENCHMARK(endToEndPlan)
+    ->Name("end_to_end/plan/demo_frame/threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void training(benchmark::State& state, orfield::learn::NetworkSpec spec, int batch) {
   double samples_per_s = 0.0;
   for (auto _ : state) {
@@ -129,6 +177,11 @@ void training(benchmark::State& state, orfield::learn::NetworkSpec spec, int bat
 }
 BENCHMARK_CAPTURE(training, lean, orfield::learn::NetworkSpec::lean(), 8)
     ->Name("train/lean/batch8/threads:1")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(training, end_to_end, orfield::learn::NetworkSpec::trajectory(), 16)
+    ->Name("train/end_to_end/batch16/threads:1")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)
     ->UseRealTime();

@@ -31,8 +31,12 @@ planners:
   RRT: {plugin: field_rrt_star, profile: authors_exact}
   Bez: {plugin: field_bezier}
   Mo:  {plugin: rrt_star}   # the authors' Modular: shortest path on free space
+  Se:  {plugin: segmentation}  # the segmentation baseline (docs/baselines.md)
+  En:  {plugin: end_to_end}    # the end-to-end baseline, models/end_to_end.pt
 ablation:                   # the methods, by id: later plugins join by adding a pair here
   - [none, Mo]
+  - [none, Se]
+  - [none, En]
   - [Gr, RRT]
   - [IOr, RRT]
   - [IOr, Bez]

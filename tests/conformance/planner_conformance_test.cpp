@@ -9,6 +9,8 @@
 #include <set>
 
 #include "conformance_util.hpp"
+#include "orfield/observe/curve.hpp"
+#include "orfield/observe/initial_field.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/synthetic_fields.hpp"
 
@@ -54,12 +56,47 @@ Scene straightScene() {
   return s;
 }
 
+// The BEV of a free space as a scan shows it: ground on the free cells, a facade (high, dense)
+// within 1 m of them, nothing observed farther away.
+core::Grid<std::array<float, 3>> bevOf(const core::Grid<std::uint8_t>& free) {
+  const core::GridGeometry& g = free.geometry();
+  core::Grid<std::array<float, 3>> bev(g, {0.f, 0.f, 0.f});
+  const int reach = static_cast<int>(std::ceil(1.0 / g.resolution_m));
+  for (int r = 0; r < g.rows; ++r) {
+    for (int c = 0; c < g.cols; ++c) {
+      if (free.at(r, c)) {
+        bev.at(r, c) = {0.25f, 0.42f, 0.5f};
+        continue;
+      }
+      for (int dr = -reach; dr <= reach && bev.at(r, c)[1] == 0.f; dr += reach) {
+        for (int dc = -reach; dc <= reach; dc += reach) {
+          if (free.contains({r + dr, c + dc}) && free.at(r + dr, c + dc)) {
+            bev.at(r, c) = {0.2f, 1.0f, 0.9f};
+            break;
+          }
+        }
+      }
+    }
+  }
+  return bev;
+}
+
 Scene leftTurnScene() {
   Scene s;  // junction 8 m ahead, 4 m turn radius: the outgoing road runs along x = 12 m
   s.field = plan::leftTurnField(s.geometry);
   s.obs.geometry = s.geometry;
   s.obs.free_space = plan::leftTurnFreeSpace(s.geometry);
   s.obs.route_window.points = {{-10.0, 0.0}, {0.0, 0.0}, {8.0, 0.0}, {12.0, 4.0}, {12.0, 16.0}};
+  // What a learned planner reads: the BEV, and the initial field and distance map of the route.
+  s.obs.bev = bevOf(*s.obs.free_space);
+  auto curve = observe::fitCurve(s.obs.route_window, {});
+  EXPECT_TRUE(curve) << curve.status().toString();
+  if (!curve) return s;
+  s.obs.curve = curve->path();
+  s.obs.initial_field = core::OrField(s.geometry);
+  s.obs.distance_map = core::Grid<float>(s.geometry, 0.f);
+  observe::initialFieldFromCurve(*curve, s.geometry, {}, &*s.obs.initial_field,
+                                 &*s.obs.distance_map);
   return s;
 }
 

@@ -88,6 +88,7 @@ core::Expected<ModelCard> ModelCard::read(const std::filesystem::path& file) {
       c.training.final_train_loss = t.value("final_train_loss", 0.0);
       c.training.final_val_loss = t.value("final_val_loss", 0.0);
       c.training.identity_val_loss = t.value("identity_val_loss", 0.0);
+      c.training.selected_iteration = t.value("selected_iteration", 0L);
       c.training.wall_s = t.value("wall_s", 0.0);
       c.training.samples_per_s = t.value("samples_per_s", 0.0);
       c.training.command = t.value("command", "");
@@ -124,6 +125,7 @@ core::Status ModelCard::write(const std::filesystem::path& file) const {
                      {"final_train_loss", t.final_train_loss},
                      {"final_val_loss", t.final_val_loss},
                      {"identity_val_loss", t.identity_val_loss},
+                     {"selected_iteration", t.selected_iteration},
                      {"wall_s", t.wall_s},
                      {"samples_per_s", t.samples_per_s},
                      {"command", t.command}}}};

@@ -95,13 +95,14 @@ Status readOptimiser(const YAML::Node& o, TrainConfig* c) {
 }
 
 Status readRun(const YAML::Node& r, TrainConfig* c) {
-  ORFIELD_RETURN_IF_ERROR(
-      onlyKeys(r, "run", {"threads", "log_every", "validate_every", "checkpoint_every"}));
+  ORFIELD_RETURN_IF_ERROR(onlyKeys(
+      r, "run", {"threads", "log_every", "validate_every", "checkpoint_every", "keep_best"}));
   if (!r) return Status::ok();
   ORFIELD_RETURN_IF_ERROR(readKey(r, "run", "threads", &c->threads));
   ORFIELD_RETURN_IF_ERROR(readKey(r, "run", "log_every", &c->log_every));
   ORFIELD_RETURN_IF_ERROR(readKey(r, "run", "validate_every", &c->validate_every));
   ORFIELD_RETURN_IF_ERROR(readKey(r, "run", "checkpoint_every", &c->checkpoint_every));
+  ORFIELD_RETURN_IF_ERROR(readKey(r, "run", "keep_best", &c->keep_best));
   return Status::ok();
 }
 

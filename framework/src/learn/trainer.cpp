@@ -97,6 +97,20 @@ Status saveCheckpoint(const std::filesystem::path& file, torch::nn::Module& mode
   return Status::ok();
 }
 
+// The network's weights alone (model.pt, best.pt), under a temporary name and renamed.
+Status saveWeights(torch::nn::Module& model, const std::filesystem::path& file) {
+  try {
+    torch::serialize::OutputArchive archive;
+    model.save(archive);
+    const std::filesystem::path tmp = file.string() + ".tmp";
+    archive.save_to(tmp.string());
+    std::filesystem::rename(tmp, file);
+  } catch (const std::exception& e) {
+    return core::ioError("cannot write " + file.string() + ": " + e.what());
+  }
+  return Status::ok();
+}
+
 Status loadCheckpoint(const std::filesystem::path& file, torch::nn::Module& model,
                       torch::optim::AdamW& opt, long* it, long* samples, double* wall_s) {
   try {
@@ -142,10 +156,11 @@ Status writeLog(const std::filesystem::path& file, const std::vector<nlohmann::j
 }
 
 struct RunFiles {
-  std::filesystem::path dir, checkpoint, log, curve, config, model;
+  std::filesystem::path dir, checkpoint, best, log, curve, config, model;
   explicit RunFiles(const std::filesystem::path& d)
       : dir(d),
         checkpoint(d / "checkpoint.pt"),
+        best(d / "best.pt"),
         log(d / "train.jsonl"),
         curve(d / "loss.png"),
         config(d / "config.yaml"),
@@ -232,6 +247,10 @@ class Run {
       log_ = std::move(*log);
       for (const auto& r : log_) {
         if (r.contains("val_loss")) last_val_ = r["val_loss"].get<double>();
+        if (r.value("best", false)) {
+          best_val_ = last_val_;
+          best_it_ = r.value("iteration", 0L);
+        }
       }
       ORFIELD_RETURN_IF_ERROR(writeLog(f_.log, log_));
       say("resumed at iteration " + std::to_string(it_) + " of " + std::to_string(c_.iterations));
@@ -295,17 +314,23 @@ class Run {
     t.samples = samples_;
     t.final_train_loss = last_loss_;
     t.final_val_loss = last_val_ >= 0 ? last_val_ : validationLoss(model_, validation_, c_.network);
+    const bool use_best = c_.keep_best && best_it_ > 0 && std::filesystem::exists(f_.best);
+    if (use_best) {
+      t.final_val_loss = best_val_;
+      t.selected_iteration = best_it_;
+    }
     t.identity_val_loss = identity_val_;
     t.wall_s = wall();
     t.samples_per_s = t.wall_s > 0 ? static_cast<double>(samples_) / t.wall_s : 0.0;
     t.command = command_line;
     if (finished) {
-      try {
-        torch::serialize::OutputArchive archive;
-        model_.module->save(archive);
-        archive.save_to(f_.model.string());
-      } catch (const std::exception& e) {
-        return core::ioError("cannot write " + f_.model.string() + ": " + e.what());
+      if (use_best) {
+        std::error_code ec;
+        std::filesystem::copy_file(f_.best, f_.model,
+                                   std::filesystem::copy_options::overwrite_existing, ec);
+        if (ec) return core::ioError("cannot write " + f_.model.string() + ": " + ec.message());
+      } else {
+        ORFIELD_RETURN_IF_ERROR(saveWeights(*model_.module, f_.model));
       }
       ORFIELD_RETURN_IF_ERROR(s.card.write(ModelCard::cardPathFor(f_.model)));
       s.model = f_.model;
@@ -361,6 +386,12 @@ class Run {
     if (it_ % c_.validate_every == 0 || it_ == c_.iterations) {
       last_val_ = validationLoss(model_, validation_, c_.network);
       r["val_loss"] = last_val_;
+      if (c_.keep_best && (best_val_ < 0 || last_val_ < best_val_)) {
+        ORFIELD_RETURN_IF_ERROR(saveWeights(*model_.module, f_.best));
+        best_val_ = last_val_;
+        best_it_ = it_;
+        r["best"] = true;
+      }
     }
     p.val_loss = last_val_;
     log_.push_back(r);
@@ -405,6 +436,8 @@ class Run {
   long it_ = 0, samples_ = 0;
   double identity_val_ = 0.0, lr_ = 0.0;  // lr_: the backbone's, last step
   double wall_before_ = 0.0, window_loss_ = 0.0, wait_s_ = 0.0, last_loss_ = 0.0, last_val_ = -1;
+  double best_val_ = -1;  // run.keep_best: the lowest validation loss so far, at best_it_
+  long best_it_ = 0;
   int window_steps_ = 0;
   Clock::time_point window_start_ = Clock::now(), run_start_ = Clock::now();
 };

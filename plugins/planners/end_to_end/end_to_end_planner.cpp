@@ -31,7 +31,7 @@ class EndToEndPlanner : public orfield::plugin::Planner {
     auto model = orfield::learn::TrajectoryModel::load(file);
     if (!model) return model.status().withContext("end_to_end: model");
     model_ = std::make_unique<orfield::learn::TrajectoryModel>(std::move(*model));
-    return Status::ok();
+    return warmUp();
   }
 
   Status plan(const orfield::plugin::PlanRequest& request,
@@ -53,6 +53,16 @@ class EndToEndPlanner : public orfield::plugin::Planner {
   }
 
  private:
+  // One forward on zeros: LibTorch allocates its buffers on the first call, which would
+  // otherwise make the first frame several times slower than the others.
+  Status warmUp() const {
+    const auto& c = model_->card();
+    const std::vector<float> zeros(
+        static_cast<std::size_t>(c.network.inputChannels()) * c.rows * c.cols, 0.f);
+    auto w = model_->predictWaypoints(zeros, threads_);
+    return w ? Status::ok() : w.status().withContext("end_to_end: warm-up");
+  }
+
   Status checkInput(const orfield::plugin::PlanRequest& request) const {
     if (!model_) return orfield::core::failedPrecondition("end_to_end: plan() before configure()");
     if (request.observation == nullptr) {

@@ -148,5 +148,48 @@ TEST_F(TrainConfigFile, StoppedRunResumesWithoutLosingOrRepeatingIterations) {
   EXPECT_TRUE(std::filesystem::exists(out / "config.yaml"));
 }
 
+// The end-to-end baseline through the same loop, keeping the best validation weights: a short
+// real run on 12-frame towns; model.pt is best.pt and the card names its iteration.
+TEST_F(TrainConfigFile, TrajectoryRunKeepsTheWeightsOfTheLowestValidationLoss) {
+  const std::string sim = (kSource / "configs/sim/european.yaml").string();
+  auto c = TrainConfig::fromFile(
+      write("name: tiny_e2e\nnetwork: {architecture: trajectory_cnn, base_channels: 4, depth: 2, "
+            "waypoints: 4, waypoint_spacing_m: 1.0}\n"
+            "observation: {resolution_m: 0.64, rows: 96, cols: 96}\n"
+            "data: {towns: [{config: " +
+            sim + ", seed: 903, frames: 12}], validation: {config: " + sim +
+            ", seed: 904, frames: 12}, validation_samples: 2, pool_frames: 2}\n"
+            "trajectory: {min_future_m: 2.0}\n"
+            "optimiser: {iterations: 6, batch_size: 2, lr: 0.01}\n"
+            "run: {log_every: 1, validate_every: 1, checkpoint_every: 3, keep_best: true}\n"));
+  ASSERT_TRUE(c) << c.status().toString();
+  const auto out = dir_.path / "e2e";
+  auto run = train(*c, out, false, "test", {}, nullptr);
+  ASSERT_TRUE(run) << run.status().toString();
+  ASSERT_TRUE(run->finished);
+  std::ifstream log(out / "train.jsonl");
+  long best_it = 0;
+  double best = 1e300;
+  for (std::string line; std::getline(log, line);) {
+    const YAML::Node r = YAML::Load(line);
+    if (r["val_loss"].as<double>() < best) {
+      best = r["val_loss"].as<double>();
+      best_it = r["iteration"].as<long>();
+    }
+  }
+  EXPECT_EQ(run->card.training.selected_iteration, best_it);
+  EXPECT_NEAR(run->card.training.final_val_loss, best, 1e-9);
+  EXPECT_GT(run->card.training.identity_val_loss, 0.0) << "the route-following loss is measured";
+  auto card = ModelCard::read(out / "model.json");
+  ASSERT_TRUE(card) << card.status().toString();
+  EXPECT_TRUE(card->network.predictsTrajectory());
+  EXPECT_EQ(card->training.selected_iteration, best_it);
+  auto bytes = [](const std::filesystem::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(out / "model.pt"), bytes(out / "best.pt")) << "model.pt is the best weights";
+}
+
 }  // namespace
 }  // namespace orfield::learn

@@ -29,6 +29,8 @@ struct ORFIELD_API TrainingRecord {
   // the same loss of the input alone on the same set: the initial field itself (delta = 0), or
   // the waypoints of the OSM route window followed from its matched point
   double identity_val_loss = 0.0;
+  // run.keep_best: the iteration whose weights these are (lowest validation loss); 0 = the last
+  long selected_iteration = 0;
   double wall_s = 0.0;
   double samples_per_s = 0.0;
   std::string command;  // the command line that made the model

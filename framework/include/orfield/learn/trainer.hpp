@@ -4,7 +4,7 @@
 // schedule and gradient clipping of the method reference §4.5, the wrapped L1 loss of §4.4 (the
 // waypoint L1 loss for trajectories). One loop, one run folder layout for both. A run
 // folder holds config.yaml, train.jsonl, loss.png, checkpoint.pt (every N iterations and on a
-// stop request) and, at the end, model.pt with its card model.json.
+// stop request), best.pt (run.keep_best) and, at the end, model.pt with its card model.json.
 #pragma once
 
 #include <atomic>
@@ -39,6 +39,9 @@ struct ORFIELD_API TrainConfig {
   int log_every = 20;
   int validate_every = 200;
   int checkpoint_every = 100;
+  // The model is the weights of the lowest validation loss (kept as best.pt while training,
+  // early stopping by the validation town) instead of the last iteration's.
+  bool keep_best = false;
   std::uint64_t seed = 0;
   std::filesystem::path town_cache;  // recorded towns; "" = <out>/towns
   YAML::Node source;                 // the file as read (written back as config.yaml)
@@ -48,7 +51,8 @@ struct ORFIELD_API TrainConfig {
   // uses_per_frame, workers, full_scans, town_cache), observation, labels, trajectory
   // (mirror_probability, route_shift_m, route_rotate_deg, min_future_m), optimiser
   // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip), run (threads,
-  // log_every, validate_every, checkpoint_every). Paths resolve against the file's folder.
+  // log_every, validate_every, checkpoint_every, keep_best). Paths resolve against the file's
+  // folder.
   static core::Expected<TrainConfig> fromFile(const std::filesystem::path& file);
 };
 
