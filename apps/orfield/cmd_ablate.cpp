@@ -95,8 +95,13 @@ void setup(CLI::App& app, GlobalOptions& options) {
               << "frames evaluated: " << summary->frames_evaluated
               << " (resumed: " << summary->frames_resumed << "), rows: " << summary->rows
               << ", failed rows: " << summary->failed_rows
-              << ", driver errors: " << summary->driver_errors << "\n"
-              << "summary: " << (opt.out_dir / "summary.md").string() << "\n";
+              << ", driver errors: " << summary->driver_errors << "\n";
+    if (summary->read_failed_rows + summary->non_finite_rows + summary->unreadable_lines > 0) {
+      std::cout << "rows read_failed (frame not readable): " << summary->read_failed_rows
+                << ", rows with a NaN/inf metric: " << summary->non_finite_rows
+                << ", unreadable lines dropped: " << summary->unreadable_lines << "\n";
+    }
+    std::cout << "summary: " << (opt.out_dir / "summary.md").string() << "\n";
     if (summary->failed_rows == summary->rows) {
       std::cerr << "every row failed: no method produced a plan (see the failed-rows table of "
                 << (opt.out_dir / "summary.md").string() << ")\n";

@@ -1,6 +1,13 @@
 // orfield: the command-line front end. Subcommands live in cmd_*.cpp and register themselves.
+// Exit codes (also in --help): 0 success; 1 an error the command reported (its message on
+// stderr); 3 out of memory (std::bad_alloc: the input is too large for this machine); 4 an
+// unexpected exception (a bug: its what() on stderr); CLI11's own codes (100 and up) for bad
+// command lines. No exception leaves main(), so nothing ends in std::terminate's abort (only a
+// shared library's own start-up, before main(), can still abort).
 #include <algorithm>
+#include <exception>
 #include <iostream>
+#include <new>
 
 #include "command.hpp"
 #include "orfield/core/allocator.hpp"
@@ -13,6 +20,13 @@
 extern "C" {
 [[gnu::visibility("default")]] const char* malloc_conf = "dirty_decay_ms:-1,muzzy_decay_ms:-1";
 }
+
+namespace {
+
+constexpr int kExitOutOfMemory = 3;
+constexpr int kExitUnexpected = 4;
+
+}  // namespace
 
 int main(int argc, char** argv) {
   orfield::core::configureAllocator();  // per-frame grids: no page faults for every new one
@@ -27,6 +41,8 @@ int main(int argc, char** argv) {
       "  orfield plugins info template\n"
       "  orfield config validate configs/examples/template.yaml\n"
       "  orfield run configs/examples/template.yaml --out runs\n"
+      "Exit codes: 0 success, 1 error (message on stderr), 3 out of memory, 4 unexpected "
+      "exception (a bug), 100+ bad command line.\n"
       "Docs: docs/config.md, docs/writing-a-plugin.md, docs/architecture.md");
   app.set_version_flag("--version", std::string("orfield ") + ORFIELD_VERSION_STRING +
                                         " (plugin ABI " + std::to_string(ORFIELD_ABI_MAJOR) + "." +
@@ -52,6 +68,17 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const orfield::cli::Exit& e) {
     return e.code;
+  } catch (const std::bad_alloc& e) {
+    std::cerr << "orfield: out of memory (" << e.what()
+              << "): the input needs more memory than this machine has; use a smaller grid, "
+                 "fewer frames or a smaller input\n";
+    return kExitOutOfMemory;
+  } catch (const std::exception& e) {
+    std::cerr << "orfield: unexpected error (a bug, please report it): " << e.what() << "\n";
+    return kExitUnexpected;
+  } catch (...) {
+    std::cerr << "orfield: unexpected error of an unknown type (a bug, please report it)\n";
+    return kExitUnexpected;
   }
   return 0;
 }

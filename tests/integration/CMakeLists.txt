@@ -41,3 +41,10 @@ foreach(_case array_merge cancel_resume)
                        SKIP_RETURN_CODE 77 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
                        ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
 endforeach()
+# main() catches every exception (issue 16 item 7): out of memory is exit 3 with a message, at
+# every address-space limit that lets orfield's code start (oom_test.sh).
+add_test(NAME cli.out_of_memory_is_a_message_and_exit_3_not_an_abort
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/oom_test.sh" "${_cli}")
+set_tests_properties(cli.out_of_memory_is_a_message_and_exit_3_not_an_abort PROPERTIES
+                     LABELS integration TIMEOUT 300 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                     ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

@@ -45,11 +45,22 @@ core::Status badSize(const std::string& origin, std::size_t bytes) {
                           "KITTI .bin");
 }
 
+core::Status checkPointCount(const std::string& origin, std::size_t bytes) {
+  if (bytes % sizeof(core::PointXYZI) != 0) return badSize(origin, bytes);
+  if (bytes / sizeof(core::PointXYZI) > kMaxScanPoints) {
+    return core::invalidArgument("velodyne scan " + origin + " has " +
+                                 std::to_string(bytes / sizeof(core::PointXYZI)) +
+                                 " points, more than the " + std::to_string(kMaxScanPoints) +
+                                 " a scan may hold (io::kMaxScanPoints): not a LiDAR scan?");
+  }
+  return core::Status::ok();
+}
+
 }  // namespace
 
 core::Expected<core::PointCloud> parseVelodyneBin(std::string_view bytes, const std::string& origin,
                                                   ScanReadStats* stats) {
-  if (bytes.size() % sizeof(core::PointXYZI) != 0) return badSize(origin, bytes.size());
+  ORFIELD_RETURN_IF_ERROR(checkPointCount(origin, bytes.size()));
   core::PointCloud cloud;
   cloud.points.resize(bytes.size() / sizeof(core::PointXYZI));
   if (!bytes.empty()) std::memcpy(cloud.points.data(), bytes.data(), bytes.size());
@@ -66,7 +77,7 @@ core::Expected<core::PointCloud> readBinRaw(const std::filesystem::path& file) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) return core::notFound("velodyne scan " + file.string() + ": " + ec.message());
-  if (size % sizeof(core::PointXYZI) != 0) return badSize(file.string(), size);
+  ORFIELD_RETURN_IF_ERROR(checkPointCount(file.string(), size));
   std::FILE* f = std::fopen(file.c_str(), "rb");
   if (f == nullptr) return core::ioError("cannot open velodyne scan " + file.string());
   core::PointCloud cloud;

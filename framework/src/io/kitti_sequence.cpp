@@ -29,6 +29,25 @@ core::Status parseNumbers(const std::vector<std::string_view>& fields, std::size
   return core::Status::ok();
 }
 
+// A pose's rotation must be a rotation: orthonormal (R^T R = I) and right-handed (det +1), to
+// 1e-3 (KITTI's poses are within 2e-6). A singular matrix (12 zeros) or a scaled one would give
+// NaN or skewed poses downstream.
+core::Status checkRigid(const Eigen::Matrix4d& m, const std::filesystem::path& file,
+                        std::size_t line) {
+  constexpr double kTolerance = 1e-3;
+  const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
+  const double orthonormality =
+      (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const double det = r.determinant();
+  if (orthonormality <= kTolerance && std::abs(det - 1.0) <= kTolerance) return core::Status::ok();
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                ": the pose's rotation is not a rotation (determinant %.6g, max |R^T R - I| = "
+                "%.3g; a rigid transform needs 1 and 0 within 1e-3)",
+                det, orthonormality);
+  return core::parseError(where(file, line) + buf);
+}
+
 std::string num(double v) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.12e", v);
@@ -110,6 +129,7 @@ core::Expected<std::vector<Eigen::Matrix4d>> readPoses(const std::filesystem::pa
     Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) m(r, c) = v[r * 4 + c];
+    ORFIELD_RETURN_IF_ERROR(checkRigid(m, file, line));
     poses.push_back(m);
     return core::Status::ok();
   });

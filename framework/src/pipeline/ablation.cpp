@@ -52,6 +52,20 @@ class FrameEvaluator {
                  spdlog::logger& logger)
       : experiment_(experiment), setup_(setup), viz_(viz), logger_(logger) {}
 
+  // The rows of a frame the driver could not read: status read_failed, no metrics.
+  std::vector<ResultRecord> readFailed(const FrameReadFailure& failure) const {
+    core::Frame frame;
+    frame.sequence = failure.sequence;
+    frame.index = failure.index;
+    std::vector<ResultRecord> rows = blankRows(frame, core::Pose2{});
+    for (ResultRecord& r : rows) {
+      r.status = "read_failed";
+      r.message = failure.status.toString();
+      r.category = "unknown";
+    }
+    return rows;
+  }
+
   std::vector<ResultRecord> evaluate(observe::Observer& observer,
                                      const std::shared_ptr<const core::Frame>& frame,
                                      const PoseHistory& past) {
@@ -175,8 +189,22 @@ core::Status checkGroundTruth(const config::Experiment& experiment, const RunSet
       "evaluation: {metrics: none}");
 }
 
+// The frames the driver could not read since the last call: each of this shard's and not yet in
+// the folder costs its rows (read_failed); the run goes on.
+core::Status writeReadFailures(FrameStream& stream, ShardedFrames& mine,
+                               const FrameEvaluator& evaluator, ResultSink& sink,
+                               AblationSummary* summary) {
+  for (const FrameReadFailure& failure : stream.takeReadFailures()) {
+    if (!mine.take(failure.index) || sink.done(failure.sequence, failure.index)) continue;
+    ORFIELD_RETURN_IF_ERROR(sink.append(evaluator.readFailed(failure)));
+  }
+  summary->frames_read_failed = stream.readFailures();
+  return core::Status::ok();
+}
+
 // The frame loop: streams the driver, skips frames of other shards and frames already in the
-// folder (they still enter the observer's history), evaluates the rest and appends their rows.
+// folder (they still enter the observer's history), evaluates the rest and appends their rows. A
+// frame the driver could not read gets read_failed rows and enters no history.
 core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup& setup,
                             const AblationOptions& options, plugin::Driver& driver,
                             observe::Observer& observer, ResultSink& sink, AblationSummary* summary,
@@ -192,6 +220,7 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
   for (;;) {
     auto next = stream.next();
     summary->driver_errors = stream.errors();
+    ORFIELD_RETURN_IF_ERROR(writeReadFailures(stream, mine, evaluator, sink, summary));
     if (!next) return next.status();
     const std::shared_ptr<core::Frame> frame = next.value();
     if (!frame) break;
@@ -222,6 +251,7 @@ RunInfo runInfoOf(const config::Experiment& experiment, const RunSetup& setup) {
   info.definition = setup.settings.metric.definition;
   info.metrics_enabled = setup.settings.metrics_enabled;
   info.pairs = setup.pairs;
+  info.config_hashes = pairConfigHashes(experiment, setup.pairs);
   return info;
 }
 
@@ -229,9 +259,18 @@ RunInfo runInfoOf(const config::Experiment& experiment, const RunSetup& setup) {
 core::Status writeRunResults(const AblationOptions& options, const RunSetup& setup,
                              const std::vector<ResultRecord>& records,
                              const AblationSummary& summary, RunInfo info) {
-  if (summary.driver_errors > 0) {
-    info.notes.push_back(std::to_string(summary.driver_errors) +
-                         " frames could not be read by the driver (see the log)");
+  if (summary.read_failed_rows > 0) {
+    info.notes.push_back(std::to_string(summary.read_failed_rows) +
+                         " rows have status read_failed: the driver could not read their frame "
+                         "(see the log)");
+  }
+  if (summary.driver_errors > summary.frames_read_failed) {
+    info.notes.push_back(std::to_string(summary.driver_errors - summary.frames_read_failed) +
+                         " other driver errors (retried; see the log)");
+  }
+  if (summary.unreadable_lines > 0) {
+    info.notes.push_back(std::to_string(summary.unreadable_lines) +
+                         " lines of metrics.jsonl could not be read back and were dropped");
   }
   if (options.shard.count > 1) {
     info.notes.push_back("shard " + std::to_string(options.shard.index) + "/" +
@@ -262,13 +301,13 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
   auto driver = PluginSet::createDriver(experiment, host, logger);
   if (!driver) return driver.status();
 
-  auto sink =
-      ResultSink::open(options.out_dir, setup->pairs, setup->settings.metric.definition, *logger);
+  const RunInfo info = runInfoOf(experiment, setup.value());
+  auto sink = ResultSink::open(options.out_dir, setup->pairs, setup->settings.metric.definition,
+                               *logger, info.config_hashes);
   if (!sink) return sink.status();
   AblationSummary summary;
   summary.frames_resumed = sink->framesResumed();
   summary.dropped_partial_lines = sink->droppedPartialLines();
-  const RunInfo info = runInfoOf(experiment, setup.value());
   ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(options.out_dir / "config.yaml",
                                               config::effectiveConfigText(experiment)));
   ORFIELD_RETURN_IF_ERROR(writeRunInfo(options.out_dir, info));
@@ -278,7 +317,12 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
   auto records = sink->finish();
   if (!records) return records.status();
   summary.rows = static_cast<std::int64_t>(records->size());
-  for (const ResultRecord& r : records.value()) summary.failed_rows += r.failed() ? 1 : 0;
+  summary.unreadable_lines = sink->unreadableLinesAtFinish();
+  for (const ResultRecord& r : records.value()) {
+    summary.failed_rows += r.failed() ? 1 : 0;
+    summary.read_failed_rows += r.status == "read_failed" ? 1 : 0;
+    summary.non_finite_rows += !r.failed() && r.hasNonFiniteMetric() ? 1 : 0;
+  }
   ORFIELD_RETURN_IF_ERROR(writeRunResults(options, setup.value(), records.value(), summary, info));
   return summary;
 }

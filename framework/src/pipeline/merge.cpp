@@ -38,6 +38,11 @@ core::Expected<MergeSummary> mergeRuns(const std::vector<fs::path>& dirs, const 
       return core::failedPrecondition("merge: " + dir.string() +
                                       " comes from a different ablation than " +
                                       dirs.front().string() + " (pairs or metric definition)");
+    } else if (!run->config_hashes.empty() && !info->config_hashes.empty()) {
+      ORFIELD_RETURN_IF_ERROR(checkSameConfig(
+          info->config_hashes, run->config_hashes, info->pairs,
+          "merge: " + (dirs.front() / "run.json").string() + " against " + dir.string(),
+          "merge only shards of one config"));
     }
     auto read = readRecords(dir / "metrics.jsonl");
     if (!read) return read.status();

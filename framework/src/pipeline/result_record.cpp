@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "orfield/io/atomic_file.hpp"
 
@@ -21,6 +23,14 @@ json metricJson(const eval::MetricResult& m) {
   return json{{"ade", m.ade_m}, {"fde", m.fde_m}, {"hit", m.hit_rate}, {"cov", m.coverage}};
 }
 
+// JSON has no NaN or inf: nlohmann writes them as null, and null reads back as NaN (a row with a
+// non-finite value is kept, never dropped as unparsable).
+double numberFrom(const json& v) {
+  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  if (!v.is_number()) throw std::runtime_error("not a number: " + v.dump());
+  return v.get<double>();
+}
+
 eval::MetricResult metricFrom(const json& j) {
   eval::MetricResult m;
   if (j.contains("skipped")) {
@@ -28,10 +38,10 @@ eval::MetricResult metricFrom(const json& j) {
     return m;
   }
   m.evaluated = true;
-  m.ade_m = j.at("ade").get<double>();
-  m.fde_m = j.at("fde").get<double>();
-  m.hit_rate = j.at("hit").get<double>();
-  m.coverage = j.at("cov").get<double>();
+  m.ade_m = numberFrom(j.at("ade"));
+  m.fde_m = numberFrom(j.at("fde"));
+  m.hit_rate = numberFrom(j.at("hit"));
+  m.coverage = numberFrom(j.at("cov"));
   return m;
 }
 
@@ -59,7 +69,20 @@ std::string csvField(const std::string& s) {
 }  // namespace
 
 bool ResultRecord::failed() const {
-  return status == "failed" || status == "field_failed" || status == "observe_failed";
+  return status == "failed" || status == "field_failed" || status == "observe_failed" ||
+         status == "read_failed";
+}
+
+bool ResultRecord::hasNonFiniteMetric() const {
+  for (const auto* set : {&paper, &arc_length}) {
+    for (const eval::MetricResult& m : *set) {
+      if (m.evaluated && !(std::isfinite(m.ade_m) && std::isfinite(m.fde_m) &&
+                           std::isfinite(m.hit_rate) && std::isfinite(m.coverage))) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 std::string toJsonLine(const ResultRecord& r) {
@@ -105,13 +128,16 @@ core::Expected<ResultRecord> fromJsonLine(const std::string& line) {
     r.category = j.at("category").get<std::string>();
     r.status = j.at("status").get<std::string>();
     r.message = j.at("message").get<std::string>();
-    r.ground_truth_length_m = j.at("ground_truth_length_m").get<double>();
+    r.ground_truth_length_m = numberFrom(j.at("ground_truth_length_m"));
     const json& ego = j.at("ego");
-    r.ego_in_map = {ego.at(0).get<double>(), ego.at(1).get<double>(), ego.at(2).get<double>()};
-    for (const json& p : j.at("path")) r.path.points.emplace_back(p.at(0), p.at(1));
+    r.ego_in_map = {numberFrom(ego.at(0)), numberFrom(ego.at(1)), numberFrom(ego.at(2))};
+    for (const json& p : j.at("path")) {
+      r.path.points.emplace_back(numberFrom(p.at(0)), numberFrom(p.at(1)));
+    }
     const json& t = j.at("times");
-    r.times = {t.at("observe_ms"), t.at("field_ms"), t.at("plan_ms"),
-               t.at("metrics_ms"), t.at("read_ms"),  t.at("frame_ms")};
+    r.times = {numberFrom(t.at("observe_ms")), numberFrom(t.at("field_ms")),
+               numberFrom(t.at("plan_ms")),    numberFrom(t.at("metrics_ms")),
+               numberFrom(t.at("read_ms")),    numberFrom(t.at("frame_ms"))};
     for (std::size_t i = 0; i < kRadiiM.size(); ++i) {
       const std::string key = std::to_string(static_cast<int>(kRadiiM[i])) + "m";
       r.paper[i] = metricFrom(j.at("paper").at(key));

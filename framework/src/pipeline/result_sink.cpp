@@ -2,18 +2,24 @@
 
 #include <map>
 
+#include "orfield/pipeline/summary.hpp"
+
 namespace fs = std::filesystem;
 
 namespace orfield::pipeline {
 
 core::Expected<ResultSink> ResultSink::open(const fs::path& dir, const Pairs& pairs,
                                             eval::MetricDefinition definition,
-                                            spdlog::logger& logger) {
+                                            spdlog::logger& logger,
+                                            const std::vector<PairConfigHash>& hashes) {
   auto lock = FolderLock::acquire(dir);
   if (!lock) return lock.status();
   ResultSink sink(std::move(lock.value()), dir, definition);
   auto existing = readRecords(dir / "metrics.jsonl");
   if (!existing) return existing.status();
+  if (!existing->records.empty() || existing->dropped_lines > 0) {
+    ORFIELD_RETURN_IF_ERROR(sink.checkConfig(pairs, hashes, logger));
+  }
   sink.dropped_partial_lines_ = existing->dropped_lines;
   auto kept = sink.keepCompleteFrames(existing.value(), pairs);
   if (!kept) return kept.status();
@@ -28,6 +34,23 @@ core::Expected<ResultSink> ResultSink::open(const fs::path& dir, const Pairs& pa
   sink.csv_.open(dir / "results.csv", std::ios::app);
   if (!sink.jsonl_ || !sink.csv_) return core::ioError(dir.string() + ": cannot append results");
   return sink;
+}
+
+core::Status ResultSink::checkConfig(const Pairs& pairs, const std::vector<PairConfigHash>& hashes,
+                                     spdlog::logger& logger) const {
+  if (hashes.empty()) return core::Status::ok();
+  auto before = readRunInfo(dir_);
+  if (!before || before->config_hashes.empty()) {
+    logger.warn(
+        "resuming {}: its run.json holds no config hashes (written by an older orfield): "
+        "cannot check that the config is unchanged",
+        dir_.string());
+    return core::Status::ok();
+  }
+  if (before->pairs != pairs) return core::Status::ok();  // keepCompleteFrames names the pairs
+  return checkSameConfig(before->config_hashes, hashes, pairs, (dir_ / "run.json").string(),
+                         "resume with the config these rows were written with, or use a new "
+                         "--out folder");
 }
 
 core::Expected<std::vector<ResultRecord>> ResultSink::keepCompleteFrames(
@@ -69,6 +92,7 @@ core::Expected<std::vector<ResultRecord>> ResultSink::finish() {
   csv_.close();
   auto all = readRecords(dir_ / "metrics.jsonl");
   if (!all) return all.status();
+  unreadable_at_finish_ = all->dropped_lines;
   sortRecords(&all->records);
   ORFIELD_RETURN_IF_ERROR(writeRecordFiles(dir_, all->records, definition_));
   return std::move(all->records);

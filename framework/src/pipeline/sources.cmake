@@ -17,6 +17,7 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/frame_stages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/row_evaluation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/folder_lock.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/config_hash.cpp
   ${CMAKE_CURRENT_LIST_DIR}/result_sink.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ablation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/merge.cpp

@@ -62,7 +62,7 @@ Table tableOf(const std::vector<ResultRecord>& records, eval::MetricDefinition d
   for (const ResultRecord& r : records) {
     if (r.failed()) continue;
     const eval::MetricResult& m = r.metrics(d)[k];
-    if (!m.evaluated) continue;
+    if (!m.evaluated || !std::isfinite(m.*value)) continue;  // non-finite: counted in the header
     t[by_category ? r.category : r.sequence][r.pair].add(m.*value);
     t["all"][r.pair].add(m.*value);
   }
@@ -137,6 +137,16 @@ core::Status writeRunInfo(const std::filesystem::path& dir, const RunInfo& info)
   j["pairs"] = nlohmann::json::array();
   for (const auto& [f, p] : info.pairs) j["pairs"].push_back({f, p});
   j["notes"] = info.notes;
+  if (!info.config_hashes.empty()) {
+    j["config_hashes"] = nlohmann::json::array();
+    for (const PairConfigHash& h : info.config_hashes) {
+      j["config_hashes"].push_back({{"field", h.field},
+                                    {"planner", h.planner},
+                                    {"observation", h.observation},
+                                    {"evaluation", h.evaluation},
+                                    {"seed", h.seed}});
+    }
+  }
   return io::writeFileAtomic(dir / "run.json", j.dump(2) + "\n");
 }
 
@@ -158,6 +168,14 @@ core::Expected<RunInfo> readRunInfo(const std::filesystem::path& dir) {
     for (const auto& p : j.at("pairs"))
       info.pairs.emplace_back(p.at(0).get<std::string>(), p.at(1).get<std::string>());
     info.notes = j.value("notes", std::vector<std::string>{});
+    if (j.contains("config_hashes")) {
+      for (const auto& h : j.at("config_hashes")) {
+        info.config_hashes.push_back(
+            {h.at("field").get<std::string>(), h.at("planner").get<std::string>(),
+             h.at("observation").get<std::string>(), h.at("evaluation").get<std::string>(),
+             h.at("seed").get<std::string>()});
+      }
+    }
     return info;
   } catch (const std::exception& e) {
     return core::parseError(file.string() + ": " + e.what());
@@ -173,6 +191,7 @@ struct RowCounts {
   std::map<int, int> failed;  // by pair
   std::map<int, std::string> first_failure;
   std::map<std::string, std::set<std::pair<std::string, std::int64_t>>> category_frames;
+  std::int64_t non_finite = 0;  // rows with a NaN or inf metric, left out of the means
   std::int64_t totalFailed() const {
     std::int64_t n = 0;
     for (const auto& [p, k] : failed) n += k;
@@ -188,6 +207,8 @@ RowCounts countRows(const std::vector<ResultRecord>& records) {
     c.category_frames[r.category].insert({r.sequence, r.frame});
     if (r.failed()) {
       if (c.failed[r.pair]++ == 0) c.first_failure[r.pair] = r.status + ": " + r.message;
+    } else if (r.hasNonFiniteMetric()) {
+      ++c.non_finite;
     }
   }
   return c;
@@ -205,7 +226,11 @@ void summaryHeader(std::ostringstream& md, const RunInfo& info, const RowCounts&
   for (const std::string& note : info.notes) md << "* " << note << "\n";
   if (!info.notes.empty()) md << "\n";
   const std::int64_t total_failed = counts.totalFailed();
-  md << "Failed rows (a plugin returned an error; no metrics): " << total_failed << "\n\n";
+  md << "Failed rows (a plugin or the driver returned an error; no metrics): " << total_failed
+     << "\n\n";
+  if (counts.non_finite > 0) {
+    md << "Rows with a NaN or inf metric (left out of the means): " << counts.non_finite << "\n\n";
+  }
   if (total_failed > 0) {
     md << "| method | failed rows | first failure |\n|---|---|---|\n";
     for (const auto& [p, n] : counts.failed)

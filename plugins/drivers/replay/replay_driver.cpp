@@ -73,7 +73,11 @@ class ReplayDriver : public orfield::plugin::Driver {
     if (next_ >= seq_->size() || (params_.max_frames >= 0 && streamed_ >= params_.max_frames)) {
       return {orfield::core::StatusCode::kEndOfData, "replay: end of " + seq_->dir().string()};
     }
+    // Advance first: a frame that cannot be read costs only itself (the error names it in
+    // `frame`, and the next call delivers the next frame).
     const std::size_t i = next_;
+    next_ += static_cast<std::size_t>(params_.stride);
+    ++streamed_;
     frame->sequence = params_.sequence;
     frame->index = static_cast<std::int64_t>(i);
     frame->stamp_s = seq_->times()[i];
@@ -99,11 +103,10 @@ class ReplayDriver : public orfield::plugin::Driver {
     frame->ground_truth.reset();
     if (params_.ground_truth) {
       orfield::core::GroundTruth gt;
-      ORFIELD_RETURN_IF_ERROR(fillGroundTruth(i, &gt));
+      ORFIELD_RETURN_IF_ERROR(
+          fillGroundTruth(i, &gt).withContext("replay frame " + std::to_string(i)));
       frame->ground_truth = std::move(gt);
     }
-    next_ += static_cast<std::size_t>(params_.stride);
-    ++streamed_;
     return Status::ok();
   }
 

@@ -134,6 +134,56 @@ TEST(ReplayDriver, DroppedNonFinitePointsAreCountedInTheLog) {
   std::filesystem::remove_all(root);
 }
 
+// Issue 16 item 4: an unreadable scan returned the error without advancing, so the runner read
+// the same frame ten times and stopped. The error names the frame and the next call delivers the
+// next frame; the same for a scan of the full observation.
+TEST(ReplayDriver, AnUnreadableScanFailsItsFrameNamingItAndTheNextCallDeliversTheNextFrame) {
+  const auto root = writeSequence(5, true);
+  std::ofstream(root / "sequences/05/velodyne/000001.bin", std::ios::binary) << "fifteen bytes..";
+  YAML::Node p;
+  p["root"] = root.string();
+  p["sequence"] = "05";
+  auto l = load(p);
+  ASSERT_TRUE(l.driver) << l.driver.status().message();
+  auto& d = *l.driver.value();
+  orfield::core::Frame f;
+  ASSERT_TRUE(d.next(&f).isOk());
+  EXPECT_EQ(f.index, 0);
+  const orfield::core::Status bad = d.next(&f);
+  ASSERT_FALSE(bad.isOk());
+  EXPECT_EQ(f.index, 1) << "the failed frame is named";
+  EXPECT_EQ(f.sequence, "05");
+  EXPECT_NE(bad.message().find("replay frame 1"), std::string::npos) << bad.message();
+  EXPECT_NE(bad.message().find("000001.bin"), std::string::npos) << bad.message();
+  ASSERT_TRUE(d.next(&f).isOk());
+  EXPECT_EQ(f.index, 2);
+
+  // The full observation of frames 0 and 2 reads scan 1: they fail as well, frames 3 and 4 not.
+  p["full_observation_frames"] = 1;
+  p["full_observation_step"] = 1;
+  auto full = load(p);
+  ASSERT_TRUE(full.driver) << full.driver.status().message();
+  auto& g = *full.driver.value();
+  std::vector<std::int64_t> ok;
+  for (int call = 0; call < 5; ++call) {
+    orfield::core::Frame h;
+    const orfield::core::Status st = g.next(&h);
+    EXPECT_EQ(h.index, call) << "every call names its frame";
+    if (st.isOk()) ok.push_back(h.index);
+    if (!st.isOk() && call != 1) {
+      EXPECT_NE(st.message().find("replay frame " + std::to_string(call) +
+                                  ": replay full "
+                                  "observation"),
+                std::string::npos)
+          << st.message();
+    }
+  }
+  EXPECT_EQ(ok, std::vector<std::int64_t>({3, 4}));
+  orfield::core::Frame end;
+  EXPECT_EQ(g.next(&end).code(), orfield::core::StatusCode::kEndOfData);
+  std::filesystem::remove_all(root);
+}
+
 TEST(ReplayDriver, StreamsARouteOnlySequenceWithEmptyClouds) {
   const auto root = writeSequence(4, false);
   YAML::Node p;

@@ -55,6 +55,21 @@ TEST(GridGeometry, ValidateNamesTheBadParameter) {
   EXPECT_NE(g.validate().message().find("-4"), std::string::npos);
 }
 
+// Issue 16 item 7: a 20000 x 20000 grid passed and aborted at 10.5 GB, resolution_m: 1e-9 hung.
+TEST(GridGeometry, ValidateBoundsTheCellCountAndTheResolution) {
+  EXPECT_TRUE(GridGeometry::centred(0.16, 4096, 4096).validate().isOk());
+  EXPECT_TRUE(GridGeometry::centred(0.01, 400, 400).validate().isOk());
+  const Status big = GridGeometry::centred(0.16, 20000, 20000).validate();
+  ASSERT_FALSE(big.isOk());
+  EXPECT_NE(big.message().find("20000 x 20000"), std::string::npos) << big.message();
+  EXPECT_NE(big.message().find("4096 x 4096"), std::string::npos) << big.message();
+  EXPECT_FALSE(GridGeometry::centred(0.16, 4097, 4096).validate().isOk());
+  const Status fine = GridGeometry::centred(1e-9, 400, 400).validate();
+  ASSERT_FALSE(fine.isOk());
+  EXPECT_NE(fine.message().find("resolution_m = 1e-09"), std::string::npos) << fine.message();
+  EXPECT_NE(fine.message().find(">= 0.01"), std::string::npos) << fine.message();
+}
+
 TEST(Grid, StoresRowMajorValues) {
   Grid<int> grid(GridGeometry::centred(1.0, 3, 4), 7);
   EXPECT_EQ(grid.size(), 12u);

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "orfield/io/kitti_scan.hpp"
@@ -44,6 +46,25 @@ TEST(VelodyneBin, RejectsATruncatedFileNamingItAndItsSize) {
   EXPECT_EQ(read.status().code(), StatusCode::kParseError);
   EXPECT_NE(read.status().message().find("cut.bin"), std::string::npos);
   EXPECT_NE(read.status().message().find("43 bytes"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// Issue 16 item 7: a huge .bin was allocated whole (`render` aborted on std::bad_alloc).
+TEST(VelodyneBin, RejectsAFileOfMoreThanTheMaxPointsBeforeAllocating) {
+  auto dir = orfield_test::freshDir("bin");
+  const auto file = dir / "huge.bin";
+  std::ofstream(file, std::ios::binary).put('\0');
+  // Sparse: 160 MB plus one point of holes, no disk used.
+  std::filesystem::resize_file(file, (orfield::io::kMaxScanPoints + 1) * 16);
+  auto cloud = orfield::io::readVelodyneBin(file);
+  ASSERT_FALSE(cloud);
+  EXPECT_NE(cloud.status().message().find("huge.bin"), std::string::npos)
+      << cloud.status().message();
+  EXPECT_NE(cloud.status().message().find("10000001 points, more than the 10000000"),
+            std::string::npos)
+      << cloud.status().message();
+  const std::string bytes((orfield::io::kMaxScanPoints + 1) * 16, '\0');
+  EXPECT_FALSE(orfield::io::parseVelodyneBin(bytes, "in memory"));
   std::filesystem::remove_all(dir);
 }
 

@@ -73,6 +73,33 @@ TEST(KittiPoses, RejectsAPoseLineWithElevenNumbersNamingFileAndLine) {
   std::filesystem::remove_all(dir);
 }
 
+// Issue 16 item 3: a singular first pose (12 zeros) gave NaN rows that vanished.
+TEST(KittiPoses, RejectsPosesThatAreNotRigidTransformsNamingFileAndLine) {
+  auto dir = orfield_test::freshDir("seq");
+  const std::string good = "1 0 0 0 0 1 0 0 0 0 1 0\n";
+  const std::pair<const char*, const char*> cases[] = {
+      {"0 0 0 0 0 0 0 0 0 0 0 0\n", "determinant 0"},            // singular
+      {"2 0 0 0 0 2 0 0 0 0 2 0\n", "determinant 8"},            // scaled
+      {"1 0 0 0 0 1 0 0 0 0 -1 0\n", "determinant -1"},          // a reflection
+      {"1 0.1 0 0 0 1 0 0 0 0 1 0\n", "max |R^T R - I| = 0.1"},  // sheared
+      {"1 0 0 nan 0 1 0 0 0 0 1 0\n", "'nan' is not a finite number"},
+      {"1 0 0 0 0 1 0 inf 0 0 1 0\n", "'inf' is not a finite number"}};
+  for (const auto& [line, expected] : cases) {
+    orfield_test::writeText(dir / "poses.txt", good + line);
+    auto cam = orfield::io::readPoses(dir / "poses.txt");
+    ASSERT_FALSE(cam) << line;
+    EXPECT_NE(cam.status().message().find("poses.txt:2"), std::string::npos)
+        << cam.status().message();
+    EXPECT_NE(cam.status().message().find(expected), std::string::npos) << cam.status().message();
+  }
+  // A rotation about z by 30 degrees, to KITTI's 1e-6 precision, is rigid.
+  orfield_test::writeText(dir / "poses.txt", good + "0.866025 -0.5 0 3 0.5 0.866025 0 4 0 0 1 0\n");
+  auto ok = orfield::io::readPoses(dir / "poses.txt");
+  ASSERT_TRUE(ok) << ok.status().message();
+  EXPECT_EQ(ok->size(), 2u);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(KittiTimes, RejectsANonNumberAndTimeGoingBackwards) {
   auto dir = orfield_test::freshDir("seq");
   orfield_test::writeText(dir / "t1.txt", "0.0\n0.1\nabc\n");

@@ -1,5 +1,6 @@
 orfield_add_test(pipeline_test SOURCES atomic_file_test.cpp run_folder_test.cpp)
 orfield_add_test(ablation_test SOURCES ablation_test.cpp)
+orfield_add_test(frame_stream_test SOURCES frame_stream_test.cpp)
 orfield_add_test(robustness_test SOURCES robustness_test.cpp)
 orfield_add_test(drive_record_test SOURCES drive_record_test.cpp)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)

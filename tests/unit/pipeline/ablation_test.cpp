@@ -6,13 +6,19 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
+#include "orfield/io/kitti_scan.hpp"
+#include "orfield/io/kitti_sequence.hpp"
 #include "orfield/log/logging.hpp"
 #include "orfield/pipeline/folder_lock.hpp"
 #include "orfield/pipeline/merge.hpp"
 #include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/summary.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -170,6 +176,52 @@ TEST(ResultRecordTest, JsonRoundTripKeepsEveryField) {
   EXPECT_FALSE(fromJsonLine("{\"sequence\": \"08\", \"fra").hasValue());
 }
 
+// Issue 16 item 3: NaN went to metrics.jsonl as null, the line did not parse back and the row
+// vanished at the final rewrite ("rows: 0", exit 0).
+TEST(ResultRecordTest, NonFiniteValuesAreWrittenAsNullReadBackAsNaNAndCountedInTheSummary) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ResultRecord r;
+  r.sequence = "08";
+  r.field = "Ne";
+  r.planner = "Bez";
+  r.category = "straight";
+  r.status = "exact_solution";
+  r.paper[0] = {true, "", nan, std::numeric_limits<double>::infinity(), 1.0, 0.5};
+  r.paper[1] = {true, "", 0.5, 1.0, 1.0, 0.5};
+  r.ego_in_map = {nan, 2.0, 0.5};
+  r.path.points = {{0, 0}, {nan, 0.25}};
+  const std::string line = toJsonLine(r);
+  EXPECT_NE(line.find("\"ade\":null"), std::string::npos) << line;
+  auto back = fromJsonLine(line);
+  ASSERT_TRUE(back.hasValue()) << back.status().message();
+  EXPECT_TRUE(back->paper[0].evaluated);
+  EXPECT_TRUE(std::isnan(back->paper[0].ade_m));
+  EXPECT_TRUE(std::isnan(back->paper[0].fde_m));  // inf is null too
+  EXPECT_TRUE(std::isnan(back->ego_in_map.x));
+  EXPECT_TRUE(std::isnan(back->path.points[1].x()));
+  EXPECT_TRUE(back->hasNonFiniteMetric());
+  EXPECT_FALSE(back->failed());
+
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("orfield_nonfinite_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "metrics.jsonl") << line << "\n";
+  auto read = readRecords(dir / "metrics.jsonl");
+  ASSERT_TRUE(read.hasValue());
+  EXPECT_EQ(read->records.size(), 1u);
+  EXPECT_EQ(read->dropped_lines, 0);
+  RunInfo info;
+  info.name = "nonfinite";
+  info.pairs = {{"Ne", "Bez"}};
+  ASSERT_TRUE(writeSummaries(dir, read->records, info).isOk());
+  std::ifstream md(dir / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("Rows with a NaN or inf metric (left out of the means): 1"),
+            std::string::npos)
+      << text;
+  fs::remove_all(dir);
+}
+
 TEST(ResultRecordTest, CsvHasTheDocumentedColumnsInOrder) {
   EXPECT_EQ(csvHeader().rfind("sequence,frame,field,planner,category,status,ade_10m,fde_10m,"
                               "hitrate_10m,coverage_10m,ade_20m,fde_20m,hitrate_20m,coverage_20m,",
@@ -293,8 +345,106 @@ TEST_F(AblationTest, AFailingPairIsARowMarkedFailedAndTheRunGoesOn) {
   EXPECT_NE(csv[1].find(",failed,"), std::string::npos) << csv[1];
   std::ifstream md(root_ / "failing" / "summary.md");
   const std::string text_md((std::istreambuf_iterator<char>(md)), {});
-  EXPECT_NE(text_md.find("Failed rows (a plugin returned an error; no metrics): 8"),
+  EXPECT_NE(text_md.find("Failed rows (a plugin or the driver returned an error; no metrics): 8"),
             std::string::npos);
+}
+
+// Issue 16 item 5: only the pair ids were compared, so a changed config mixed its rows with the
+// old ones. Now run.json holds a hash per pair and part; a change that alters rows is refused
+// naming the pair and the part, one that does not (pictures, key order) resumes.
+TEST_F(AblationTest, ResumingWithAChangedConfigIsRefusedNamingWhatChanged) {
+  AblationOptions first;
+  first.frames = FrameSelection::parse("0:3").value();
+  ASSERT_TRUE(run(load(kSmall), "out", first).hasValue());
+  const auto rows_before = lines(root_ / "out" / "metrics.jsonl");
+  ASSERT_EQ(rows_before.size(), 9u);
+  auto changed = [&](const std::string& from, const std::string& to) {
+    std::string text = kSmall;
+    text.replace(text.find(from), from.size(), to);
+    return run(load(text), "out");
+  };
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* expected;
+  };
+  for (const Case& c :
+       {Case{"iterations: 200", "iterations: 300", "pair 2 (IOr/RRT): planner 'RRT'"},
+        Case{"seed: 3\n", "seed: 4\n", "pair 0 (Ne/Bez): seed"},
+        Case{"{free_space: labels}", "{free_space: geometric}",
+             "pair 0 (Ne/Bez): observation: settings"},
+        Case{"ablation:", "evaluation: {time_budget_ms: 50}\nablation:",
+             "pair 0 (Ne/Bez): evaluation: settings"},
+        Case{"IOr: {plugin: initial}", "IOr: {plugin: nearest}",
+             "pair 1 (IOr/Bez): field 'IOr'"}}) {
+    auto s = changed(c.from, c.to);
+    ASSERT_FALSE(s.hasValue()) << c.to;
+    EXPECT_NE(s.status().message().find(c.expected), std::string::npos) << s.status().message();
+    EXPECT_NE(s.status().message().find("run.json"), std::string::npos) << s.status().message();
+    EXPECT_EQ(lines(root_ / "out" / "metrics.jsonl"), rows_before) << "nothing rewritten";
+  }
+  // Pictures and key order do not change rows: the run resumes.
+  auto s = changed("RRT: {plugin: field_rrt_star, iterations: 200}",
+                   "RRT: {iterations: 200, plugin: field_rrt_star}\nevaluation: {viz_every: 0}");
+  ASSERT_TRUE(s.hasValue()) << s.status().message();
+  EXPECT_EQ(s->frames_resumed, 3);
+  EXPECT_EQ(s->rows, 24);
+}
+
+// Issue 16 item 4: one unreadable scan stopped the run after ten retries of the same frame,
+// with no summary. Now it costs its own rows (read_failed) and the run goes on.
+TEST_F(AblationTest, AnUnreadableScanCostsOnlyItsFrameAndIsCounted) {
+  const fs::path seq = root_ / "kitti" / "sequences" / "05";
+  fs::create_directories(seq / "velodyne");
+  const io::KittiCalib calib = io::kittiOdometryCalib();
+  std::vector<core::Pose3> lidar;
+  for (int i = 0; i < 6; ++i) {
+    core::Pose3 p = core::Pose3::Identity();
+    p.translation() << 1.0 * i, 0.0, 0.0;
+    lidar.push_back(p);
+  }
+  std::ofstream(seq / "calib.txt") << io::formatCalib(calib);
+  std::ofstream(seq / "poses.txt") << io::formatPoses(io::lidarToCameraPoses(lidar, calib.tr));
+  core::Path route;
+  route.points = {{-5.0, 0.0}, {100.0, 0.0}};
+  std::ofstream(seq / "guidance_osm.txt") << io::formatGuidance(route);
+  core::PointCloud cloud;
+  cloud.points = {{5.f, 0.f, -1.7f, 0.2f}};
+  for (int i = 0; i < 6; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.bin", i);
+    std::ofstream(seq / "velodyne" / name, std::ios::binary)
+        << (i == 2 ? std::string("fifteen bytes..") : io::encodeVelodyneBin(cloud));
+  }
+  const config::Experiment e = load(
+      "name: bad_scan\n"
+      "driver: {plugin: replay, root: kitti, sequence: \"05\", future_length_m: 20}\n"
+      "fields:\n  Ne: {plugin: nearest}\n  IOr: {plugin: initial}\n"
+      "planners:\n  Bez: {plugin: field_bezier}\n"
+      "ablation: [[Ne, Bez], [IOr, Bez]]\n");
+  auto s = run(e, "bad");
+  ASSERT_TRUE(s.hasValue()) << s.status().message();
+  EXPECT_EQ(s->rows, 12);
+  EXPECT_EQ(s->frames_evaluated, 5);
+  EXPECT_EQ(s->frames_read_failed, 1);
+  EXPECT_EQ(s->read_failed_rows, 2);
+  EXPECT_EQ(s->driver_errors, 1);
+  auto read = readRecords(root_ / "bad" / "metrics.jsonl");
+  ASSERT_TRUE(read.hasValue());
+  for (const ResultRecord& r : read->records) {
+    EXPECT_EQ(r.status == "read_failed", r.frame == 2) << r.frame << " " << r.status;
+    if (r.frame == 2) {
+      EXPECT_NE(r.message.find("000002.bin"), std::string::npos) << r.message;
+    }
+  }
+  std::ifstream md(root_ / "bad" / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("2 rows have status read_failed"), std::string::npos) << text;
+  // Resuming keeps the frame's rows (complete) and reads nothing again.
+  auto again = run(e, "bad");
+  ASSERT_TRUE(again.hasValue()) << again.status().message();
+  EXPECT_EQ(again->frames_resumed, 6);
+  EXPECT_EQ(again->read_failed_rows, 2);
 }
 
 TEST_F(AblationTest, OnlyNamesThatMatchNothingAreRejected) {

@@ -19,8 +19,13 @@ struct ScanReadStats {
   std::size_t dropped_nonfinite = 0;  // points with a NaN or inf coordinate, removed
 };
 
-// Reads a `.bin`; its size must be a multiple of 16 bytes. Non-finite points are dropped and
-// counted in *stats (optional). Errors name the file and the offending size.
+// The most points a scan file may hold: 10 M (160 MB of `.bin`), about 80 times a 64-beam
+// scan. A larger file is an error naming it before anything is allocated.
+inline constexpr std::size_t kMaxScanPoints = 10'000'000;
+
+// Reads a `.bin`; its size must be a multiple of 16 bytes and at most kMaxScanPoints points.
+// Non-finite points are dropped and counted in *stats (optional). Errors name the file and the
+// offending size.
 ORFIELD_API core::Expected<core::PointCloud> readVelodyneBin(const std::filesystem::path& file,
                                                              ScanReadStats* stats = nullptr);
 // The same on bytes already in memory; `origin` names them in errors.

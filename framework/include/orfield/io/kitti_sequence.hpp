@@ -26,7 +26,9 @@ struct KittiCalib {
 ORFIELD_API KittiCalib kittiOdometryCalib();
 
 ORFIELD_API core::Expected<KittiCalib> readCalib(const std::filesystem::path& file);
-// Camera-0 poses as 4x4 matrices (rows of 12 numbers, bottom row 0 0 0 1 implied).
+// Camera-0 poses as 4x4 matrices (rows of 12 numbers, bottom row 0 0 0 1 implied). Each must be
+// a rigid transform: finite numbers and a rotation that is orthonormal with determinant +1 to
+// 1e-3; anything else is an error naming the file and line.
 ORFIELD_API core::Expected<std::vector<Eigen::Matrix4d>> readPoses(
     const std::filesystem::path& file);
 ORFIELD_API core::Expected<std::vector<double>> readTimes(const std::filesystem::path& file);

@@ -1,7 +1,9 @@
 // Ablation runner: every (field, planner) pair of an experiment over every frame of its driver,
 // in one process. Each frame's Observation is built once and each field computed once per frame,
 // then shared by every planner on it. Rows go to metrics.jsonl and results.csv a frame at a time;
-// a run folder that already holds rows resumes after its last complete frame. At the end the
+// a run folder that already holds rows resumes after its last complete frame (refused when the
+// config changed: config_hash.hpp). A frame the driver cannot read costs only its own rows
+// (status read_failed); the run goes on and the summary counts them. At the end the
 // summaries (summary.md, summary.tex, timing.md) and pictures (viz/) are written from all rows.
 // The runner composes the pipeline's stages (docs/architecture.md section 1): RunSetup (plugins,
 // settings, pairs), the Observer (with the DTW pre-pass when asked), FrameStream, the frame
@@ -36,9 +38,13 @@ struct AblationSummary {
   std::int64_t frames_evaluated = 0;  // in this invocation
   std::int64_t frames_resumed = 0;    // already in the folder
   std::int64_t rows = 0;              // in the folder at the end
-  std::int64_t failed_rows = 0;
-  std::int64_t driver_errors = 0;
-  int dropped_partial_lines = 0;  // of a killed earlier run
+  std::int64_t failed_rows = 0;       // in the folder at the end, read_failed included
+  std::int64_t read_failed_rows = 0;  // in the folder at the end: frames the driver could not read
+  std::int64_t non_finite_rows = 0;   // not failed, with a NaN or inf metric (kept, counted)
+  std::int64_t driver_errors = 0;     // failed driver calls of this invocation (both kinds)
+  std::int64_t frames_read_failed = 0;  // frames the driver named and skipped in this invocation
+  int dropped_partial_lines = 0;        // of a killed earlier run
+  int unreadable_lines = 0;             // of metrics.jsonl at the end (0 unless damaged)
 };
 
 ORFIELD_API core::Expected<AblationSummary> runAblation(

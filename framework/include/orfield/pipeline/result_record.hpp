@@ -1,8 +1,9 @@
 // ResultRecord: one row of an ablation (sequence x frame x field x planner): its status, both
 // metric definitions at 10 m and 20 m, the per-stage times, the ego pose and the planned path.
-// `metrics.jsonl` holds one record per line and is the run's source of truth; `results.csv` is
-// its projection on the configured metric. Both are written a frame at a time, so a killed run
-// leaves at most one partial frame, which resuming drops.
+// `metrics.jsonl` holds one record per line (NaN and inf as null, read back as NaN) and is the
+// run's source of truth; `results.csv` is its projection on the configured metric. Both are
+// written a frame at a time, so a killed run leaves at most one partial frame, which resuming
+// drops.
 #pragma once
 
 #include <array>
@@ -32,12 +33,13 @@ struct StageTimes {
                             // pair included, pictures excluded (same on all its rows)
 };
 
-struct ResultRecord {
+struct ORFIELD_API ResultRecord {
   std::string sequence;
   std::int64_t frame = 0;
   int pair = 0;  // index of the pair in the ablation (the row order inside a frame)
   std::string field, planner, category;
-  std::string status;   // a PlanStatus name, or failed / field_failed / observe_failed
+  std::string status;   // a PlanStatus name, or failed / field_failed / observe_failed /
+                        // read_failed (the driver could not read the frame's scan or labels)
   std::string message;  // the Status or the planner's note
   std::array<eval::MetricResult, 2> paper, arc_length;  // at kRadiiM
   double ground_truth_length_m = 0.0;
@@ -48,6 +50,8 @@ struct ResultRecord {
   // A plugin returned an error (no metrics). A planner that answers OK without a path is not
   // failed: the paper scores its empty path as the ego cell.
   bool failed() const;
+  // An evaluated metric is NaN or inf (left out of the summary's means and counted there).
+  bool hasNonFiniteMetric() const;
   const std::array<eval::MetricResult, 2>& metrics(eval::MetricDefinition d) const {
     return d == eval::MetricDefinition::kPaper ? paper : arc_length;
   }
@@ -61,7 +65,7 @@ ORFIELD_API std::string toCsvLine(const ResultRecord& record, eval::MetricDefini
 
 struct ReadRecords {
   std::vector<ResultRecord> records;
-  int dropped_lines = 0;  // unparsable (a partial last line of a killed run)
+  int dropped_lines = 0;  // unparsable (a partial last line of a killed run), counted
 };
 // Reads a metrics.jsonl; a missing file gives no records.
 ORFIELD_API core::Expected<ReadRecords> readRecords(const std::filesystem::path& jsonl);

@@ -13,6 +13,7 @@
 #include "orfield/core/expected.hpp"
 #include "orfield/eval/metrics.hpp"
 #include "orfield/export.hpp"
+#include "orfield/pipeline/config_hash.hpp"
 #include "orfield/pipeline/result_record.hpp"
 
 namespace orfield::pipeline {
@@ -23,6 +24,7 @@ struct RunInfo {
   bool metrics_enabled = true;
   std::vector<std::pair<std::string, std::string>> pairs;  // (field id, planner id), table order
   std::vector<std::string> notes;                          // lines added to summary.md
+  std::vector<PairConfigHash> config_hashes;  // per pair (empty: a folder of an older orfield)
 };
 
 ORFIELD_API core::Status writeRunInfo(const std::filesystem::path& dir, const RunInfo& info);
