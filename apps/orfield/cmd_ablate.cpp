@@ -29,7 +29,9 @@ void setup(CLI::App& app, GlobalOptions& options) {
                   "runs/<time>_<name>/ and runs/latest");
   cmd->add_option("--only", args->only, "Keep the pairs of these field ids, planner ids or methods")
       ->expected(1, -1);
-  cmd->add_option("--frames", args->frames, "Frames A:B:STEP (B exclusive), e.g. 0:400:10");
+  cmd->add_option("--frames", args->frames,
+                  "Frames A:B:STEP (B exclusive, an end left out is open) or N (the first N), "
+                  "e.g. 0:400:10");
   cmd->add_option("--shard", args->shard, "Run shard I of N (0 <= I < N); join with orfield merge");
   cmd->add_flag("--no-progress", args->no_progress, "No progress line on stderr");
   cmd->footer(

@@ -11,6 +11,11 @@ namespace {
 void setup(CLI::App& app, GlobalOptions& options) {
   auto* config = app.add_subcommand("config", "Validate or print an experiment config");
   config->require_subcommand(1);
+  config->footer(
+      "Examples:\n"
+      "  orfield config validate configs/ablation/demo.yaml\n"
+      "  orfield config print configs/ablation/demo.yaml > effective.yaml\n"
+      "See `orfield config validate --help` and `orfield config print --help`.");
   auto file = std::make_shared<std::string>();
 
   auto* validate =

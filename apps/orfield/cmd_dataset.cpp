@@ -11,6 +11,10 @@ namespace {
 void setup(CLI::App& app, GlobalOptions& options) {
   auto* dataset = app.add_subcommand("dataset", "Training data for the learned field");
   dataset->require_subcommand(1);
+  dataset->footer(
+      "Examples:\n"
+      "  orfield dataset build kitti00_dataset.yaml --out /tmp/ds\n"
+      "See `orfield dataset build --help` for the config; `orfield train` uses the samples.");
   auto* build = dataset->add_subcommand("build", "Write training samples from a sequence");
   auto file = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();

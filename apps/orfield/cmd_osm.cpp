@@ -21,6 +21,13 @@ namespace {
 void setup(CLI::App& app, GlobalOptions& /*options*/) {
   auto* osm = app.add_subcommand("osm", "OSM road graphs and route registration");
   osm->require_subcommand(1);
+  osm->footer(
+      "Examples:\n"
+      "  orfield simulate configs/sim/european.yaml --out data/sim_eu --frames 1\n"
+      "  orfield osm info data/sim_eu/sequences/00/map.osm\n"
+      "  orfield osm register --track kitti_08.csv --route kitti_08_hmi.csv --poses poses.txt \\\n"
+      "      --calib calib.txt --out guidance_osm.txt\n"
+      "See `orfield osm info --help` and `orfield osm register --help`.");
 
   auto* info =
       osm->add_subcommand("info", "Read an OSM file (.osm, .osm.gz, .osm.pbf) and print its roads");
@@ -28,8 +35,10 @@ void setup(CLI::App& app, GlobalOptions& /*options*/) {
   info->add_option("FILE", *file, "OSM XML or PBF file")->required();
   info->footer(
       "Examples:\n"
-      "  orfield osm info ../shared/data/osm/monaco.osm.pbf\n"
-      "  orfield osm info ../shared/data/osm/berlin-siegessaeule.osm.gz");
+      "  orfield simulate configs/sim/european.yaml --out data/sim_eu --frames 1\n"
+      "  orfield osm info data/sim_eu/sequences/00/map.osm\n"
+      "The simulator writes the OSM file of its town (map.osm) beside each sequence. Reads\n"
+      ".osm, .osm.gz and .osm.pbf (e.g. an extract from download.geofabrik.de).");
   info->callback([file] {
     auto g = geo::readOsmRoads(*file);
     if (!g) fail(g.status());

@@ -50,6 +50,11 @@ void setup(CLI::App& app, GlobalOptions& options) {
   auto* plugins =
       app.add_subcommand("plugins", "List the plugins found, or show one plugin's schema");
   plugins->require_subcommand(1);
+  plugins->footer(
+      "Examples:\n"
+      "  orfield plugins list\n"
+      "  orfield plugins info field_rrt_star\n"
+      "See `orfield plugins list --help` and `orfield plugins info --help`.");
 
   auto* list = plugins->add_subcommand("list", "List every plugin found on the search path");
   list->footer(

@@ -14,7 +14,7 @@ namespace {
 
 struct RenderOptions {
   std::string sequence;
-  std::size_t frame = 0;
+  std::int64_t frame = 0;
   std::string config;
   std::string out = "render";
 };
@@ -25,7 +25,14 @@ void setup(CLI::App& app, GlobalOptions& options) {
   auto opt = std::make_shared<RenderOptions>();
   render->add_option("--sequence", opt->sequence, "KITTI-layout sequence folder (…/sequences/NN)")
       ->required();
-  render->add_option("--frame", opt->frame, "Frame index")->capture_default_str();
+  render->add_option("--frame", opt->frame, "Frame index (>= 0)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return text.rfind('-', 0) == 0 ? "must be >= 0 (a frame index), got " + text
+                                           : std::string();
+          },
+          "INDEX >= 0"));
   render->add_option(
       "--config", opt->config,
       "YAML with `observation:` and `fields:` (default: geometric free space and "
@@ -69,7 +76,7 @@ void setup(CLI::App& app, GlobalOptions& options) {
       std::cerr << seq.status().message() << "\n";
       throw Exit{1};
     }
-    auto frame = observe::loadSequenceFrame(*seq, opt->frame, {});
+    auto frame = observe::loadSequenceFrame(*seq, static_cast<std::size_t>(opt->frame), {});
     if (!frame) {
       std::cerr << frame.status().message() << "\n";
       throw Exit{1};
@@ -94,7 +101,7 @@ void setup(CLI::App& app, GlobalOptions& options) {
                 << "\n";
       failed += !f.status.isOk();
     }
-    if (failed) throw Exit{2};
+    if (failed) throw Exit{kExitError};
   });
 }
 

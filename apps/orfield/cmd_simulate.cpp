@@ -1,5 +1,5 @@
-// `orfield simulate CONFIG --out DIR [--frames N] [--seed S]`: records a simulated sequence in
-// the SemanticKITTI layout (sim::recordSequence); progress on the terminal.
+// `orfield simulate CONFIG --out DIR [--frames 0:N | N] [--seed S]`: records a simulated sequence
+// in the SemanticKITTI layout (sim::recordSequence); progress on the terminal.
 #include <unistd.h>
 
 #include <chrono>
@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "orfield/pipeline/selection.hpp"
 #include "orfield/sim/recorder.hpp"
 
 namespace orfield::cli {
@@ -16,14 +17,15 @@ void setup(CLI::App& app, GlobalOptions& /*options*/) {
   auto* cmd =
       app.add_subcommand("simulate", "Record a simulated town drive in the SemanticKITTI layout");
   struct Opts {
-    std::string config, out;
-    int frames = -1;
+    std::string config, out, frames;
     long long seed = -1;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("CONFIG", o->config, "Simulator config (configs/sim/*.yaml)")->required();
   cmd->add_option("--out", o->out, "Output root; writes OUT/sequences/NN/")->required();
-  cmd->add_option("--frames", o->frames, "Frames to record (default: the config's)");
+  cmd->add_option("--frames", o->frames,
+                  "Frames to record, as everywhere: 0:N or N (the first N frames; a drive is "
+                  "recorded from its start); default: the config's");
   cmd->add_option("--seed", o->seed, "Seed (default: the config's)");
   cmd->footer(
       "Examples:\n"
@@ -36,14 +38,23 @@ void setup(CLI::App& app, GlobalOptions& /*options*/) {
     auto cfg = sim::loadSimConfig(o->config);
     if (!cfg) {
       std::cerr << "orfield simulate: " << cfg.status().message() << "\n";
-      throw Exit{2};
+      throw Exit{kExitError};
     }
-    if (o->frames == 0 || o->frames < -1) {
-      std::cerr << "orfield simulate: --frames " << o->frames
-                << ": must be >= 1 (leave it out for the config's " << cfg->frames << ")\n";
-      throw Exit{2};
+    if (!o->frames.empty()) {
+      auto frames = pipeline::FrameSelection::parse(o->frames);
+      if (frames &&
+          (frames->begin != 0 || frames->step != 1 || frames->end < 0 || frames->end > 1000000)) {
+        frames = core::invalidArgument("--frames '" + o->frames +
+                                       "': simulate records a drive from its start, so only 0:N "
+                                       "or N (the first N frames, N <= 1000000)");
+      }
+      if (!frames) {
+        std::cerr << "orfield simulate: " << frames.status().message()
+                  << " (leave it out for the config's " << cfg->frames << ")\n";
+        throw Exit{kExitUsage};
+      }
+      cfg->frames = static_cast<int>(frames->end);
     }
-    if (o->frames > 0) cfg->frames = o->frames;
     if (o->seed >= 0) cfg->seed = static_cast<std::uint64_t>(o->seed);
     const bool tty = ::isatty(2);
     const auto t0 = std::chrono::steady_clock::now();

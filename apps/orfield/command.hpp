@@ -27,10 +27,22 @@ std::shared_ptr<spdlog::logger> makeCliLogger(const GlobalOptions& options);
 std::unique_ptr<plugin::PluginHost> makeHost(const GlobalOptions& options,
                                              std::shared_ptr<spdlog::logger> logger);
 
+// The CLI's exit codes, one set for every subcommand (README, "Exit codes"); main() maps
+// every layer's failure onto them.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;  // the command failed; the reason is on stderr
+inline constexpr int kExitUsage = 2;  // bad command line: unknown command or option, bad value
+inline constexpr int kExitInterrupted = 130;  // stopped by Ctrl-C (train: go on with --resume)
+
 // Thrown by a subcommand to end the program with `code` after printing its own message.
 struct Exit {
   int code;
 };
+
+// Prints a command-line error the way every subcommand does (an unknown subcommand is named with
+// the closest known one) and returns the exit code: 0 for --help and --version, else kExitUsage.
+int exitOnParseError(const CLI::App& app, const CLI::ParseError& error, int argc,
+                     const char* const* argv);
 
 using CommandSetup = std::function<void(CLI::App& app, GlobalOptions& options)>;
 

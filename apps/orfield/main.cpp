@@ -1,9 +1,9 @@
 // orfield: the command-line front end. Subcommands live in cmd_*.cpp and register themselves.
 // Exit codes (also in --help): 0 success; 1 an error the command reported (its message on
 // stderr); 3 out of memory (std::bad_alloc: the input is too large for this machine); 4 an
-// unexpected exception (a bug: its what() on stderr); CLI11's own codes (100 and up) for bad
-// command lines. No exception leaves main(), so nothing ends in std::terminate's abort (only a
-// shared library's own start-up, before main(), can still abort).
+// unexpected exception (a bug: its what() on stderr); 2 a bad command line (CLI11's errors
+// and an unknown subcommand, command.hpp). No exception leaves main(), so nothing ends in
+// std::terminate's abort (only a shared library's own start-up, before main(), can still abort).
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
       "  orfield config validate configs/examples/template.yaml\n"
       "  orfield run configs/examples/template.yaml --out runs\n"
       "Exit codes: 0 success, 1 error (message on stderr), 3 out of memory, 4 unexpected "
-      "exception (a bug), 100+ bad command line.\n"
+      "exception (a bug), 2 bad command line.\n"
       "Docs: docs/config.md, docs/writing-a-plugin.md, docs/architecture.md");
   app.set_version_flag("--version", std::string("orfield ") + ORFIELD_VERSION_STRING +
                                         " (plugin ABI " + std::to_string(ORFIELD_ABI_MAJOR) + "." +
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return orfield::cli::exitOnParseError(app, e, argc, argv);  // usage errors: exit 2
   } catch (const orfield::cli::Exit& e) {
     return e.code;
   } catch (const std::bad_alloc& e) {

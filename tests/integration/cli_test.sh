@@ -56,7 +56,9 @@ case "$case_name" in
     expect "$(cat "$tmp/runs/latest/results.csv")" "planner,Straight,template,exact_solution,41,20"
     ;;
   help)
-    for sub in "" "plugins list" "plugins info" "config validate" "config print" "run" "ablate" "merge" "route-error" "drive" "slurm"; do
+    for sub in "" "plugins" "plugins list" "plugins info" "config" "config validate" "config print" \
+               "osm" "osm info" "osm register" "dataset" "dataset build" "run" "ablate" "merge" \
+               "route-error" "drive" "slurm" "render" "simulate" "robustness" "train"; do
       # shellcheck disable=SC2086
       out=$("$cli" $sub --help) || fail "--help of '$sub' exited $?"
       expect "$out" "Examples:"
@@ -96,7 +98,7 @@ case "$case_name" in
     out=$("$cli" ablate "$tmp/allfail.yaml" --out "$tmp/allfail" --no-progress 2>&1) && fail "a run whose every row failed must fail"
     expect "$out" "every row failed"
     out=$("$cli" simulate configs/sim/european.yaml --out "$tmp/sim0" --frames 0 2>&1) && fail "simulate --frames 0 must fail"
-    expect "$out" "--frames 0: must be >= 1"
+    expect "$out" "--frames '0': a single number N is the first N frames (0:N) and must be >= 1"
     out=$("$cli" merge "$tmp" --out "$tmp/m" 2>&1) && fail "merging a non-run folder must fail"
     expect "$out" "run.json: missing"
     ;;
@@ -117,6 +119,74 @@ case "$case_name" in
     expect "$out" "drives: 0 run, 2 resumed, 0 failed, 2 in the folder"
     # The recorded config re-runs from another folder (absolute scene paths).
     (cd "$tmp" && "$cli" config validate "$tmp/drive/config.yaml" >/dev/null) || fail "config.yaml does not validate elsewhere"
+    ;;
+  rerun_from_anywhere)
+    # A run folder is self-describing: its config.yaml re-runs from any folder and gives the
+    # same rows; run.json names the plugin libraries that ran and the source revision.
+    "$cli" ablate configs/ablation/demo.yaml --frames 0:6 --out "$tmp/run" --no-progress \
+      --log-level warn >/dev/null || fail "ablate exited $?"
+    cfg=$(cat "$tmp/run/config.yaml")
+    expect "$cfg" "config: $PWD/configs/sim/european.yaml"    # absolute driver config
+    expect "$cfg" "sensor_height_m: "                          # observation: defaults merged
+    expect "$cfg" "window_half_m: "                            # evaluation: defaults merged
+    expect "$cfg" "prior_variance_m2: "                        # evaluation.fusion defaults too
+    run_json="$tmp/run/run.json"
+    rev=$(jq -r .source_revision "$run_json")
+    if [ "$rev" != unknown ]; then
+      git cat-file -e "$rev^{commit}" 2>/dev/null || fail "source_revision '$rev' is not a commit here"
+    fi
+    for type in sim field_rrt_star field_bezier rrt_star deep masked; do
+      lib=$(jq -r --arg t "$type" '.plugins[] | select(.type == $t) | .library' "$run_json")
+      [ -f "$lib" ] || fail "run.json names no library file for $type: '$lib'"
+      sha=$(jq -r --arg t "$type" '.plugins[] | select(.type == $t) | .sha256' "$run_json")
+      [ "$sha" = "$(sha256sum "$lib" | cut -d' ' -f1)" ] || fail "sha256 of $lib: run.json has $sha"
+      [ -n "$(jq -r --arg t "$type" '.plugins[] | select(.type == $t) | .fingerprint' "$run_json")" ] \
+        || fail "no fingerprint for $type"
+    done
+    mkdir "$tmp/elsewhere"
+    (cd "$tmp/elsewhere" && "$cli" ablate "$tmp/run/config.yaml" --frames 0:6 --out "$tmp/rerun" \
+      --no-progress --log-level warn >/dev/null) || fail "re-running the run's config.yaml from another folder failed"
+    strip='del(.times) | del(.. | .time_ms?, .iterations?)'
+    a=$(jq -cS "$strip" "$tmp/run/metrics.jsonl" | sort)
+    b=$(jq -cS "$strip" "$tmp/rerun/metrics.jsonl" | sort)
+    [ "$(wc -l <<<"$a")" -eq 72 ] || fail "expected 72 rows (6 frames x 12 pairs)"
+    [ "$a" = "$b" ] || { diff <(echo "$a") <(echo "$b") | head -20; fail "the re-run's rows differ"; }
+    ;;
+  cli_rough_edges)
+    # One set of exit codes: 2 for every bad command line, whichever layer notices it.
+    out=$("$cli" abalte configs/ablation/demo.yaml 2>&1); rc=$?
+    [ "$rc" -eq 2 ] || fail "unknown command exited $rc, not 2"
+    expect "$out" "unknown command 'abalte' (did you mean 'ablate'?)"
+    out=$("$cli" config valdate x.yaml 2>&1); rc=$?
+    [ "$rc" -eq 2 ] || fail "unknown nested command exited $rc, not 2"
+    expect "$out" "orfield config: unknown command 'valdate' (did you mean 'validate'?)"
+    for args in "ablate" "ablate a.yaml --no-such-option" "merge" "plugins info a b c" \
+                "--log-level loud plugins list"; do
+      # shellcheck disable=SC2086
+      out=$("$cli" $args 2>&1); rc=$?
+      [ "$rc" -eq 2 ] || { echo "$out"; fail "'orfield $args' exited $rc, not 2"; }
+    done
+    out=$("$cli" render --sequence "$tmp" --frame -1 2>&1); rc=$?
+    [ "$rc" -eq 2 ] || fail "render --frame -1 exited $rc, not 2"
+    expect "$out" "--frame"
+    grep -q 18446744073709551615 <<<"$out" && fail "render --frame -1 printed a wrapped-around index"
+    # --frames N is the first N frames everywhere (ablate as simulate).
+    out=$("$cli" ablate configs/ablation/demo.yaml --only Ne/Bez --frames 2 --out "$tmp/f2" \
+          --no-progress --log-level warn) || fail "ablate --frames 2 exited $?"
+    expect "$out" "frames evaluated: 2"
+    out=$("$cli" simulate configs/sim/european.yaml --out "$tmp/sim" --frames 10:20 2>&1); rc=$?
+    [ "$rc" -eq 2 ] || fail "simulate --frames 10:20 exited $rc, not 2"
+    expect "$out" "only 0:N or N"
+    # The group commands' and osm info's examples run as written, from any folder (with the
+    # repository's configs beside it): the file osm info names is one an example writes.
+    for group in osm config plugins dataset; do
+      expect "$("$cli" $group --help)" "Examples:"
+    done
+    ln -s "$PWD/configs" "$tmp/configs"
+    while IFS= read -r line; do
+      # shellcheck disable=SC2086
+      (cd "$tmp" && "$cli" ${line#orfield } >/dev/null) || fail "the example '$line' failed"
+    done < <("$cli" osm info --help | sed -n 's/^  \(orfield .*\)$/\1/p')
     ;;
   no_march_native)
     [ -f "$cli" ] || fail "no $cli"

@@ -42,7 +42,8 @@ const std::vector<std::string> kTopLevelKeys = {
 
 class Loader {
  public:
-  Loader(const fs::path& file, plugin::PluginHost& host) : file_(file), host_(host) {}
+  Loader(const fs::path& file, plugin::PluginHost& host)
+      : file_(file), dir_(fs::absolute(file).parent_path().lexically_normal()), host_(host) {}
 
   Expected<Experiment> load() {
     auto root = loadYamlFile(file_);
@@ -102,7 +103,7 @@ class Loader {
       exp_.evaluation = YAML::Clone(ev);
     }
     if (const YAML::Node dr = root["drive"]) {
-      auto settings = pipeline::DriveSettings::fromYaml(dr, file_.parent_path());
+      auto settings = pipeline::DriveSettings::fromYaml(dr, dir_);
       if (!settings) issue(dr, "drive", settings.status().message());
       exp_.drive = YAML::Clone(dr);
       // The recorded config must re-run from any folder: scene paths become absolute.
@@ -145,7 +146,7 @@ class Loader {
         continue;
       }
       fs::path p = paths[i].as<std::string>();
-      if (p.is_relative()) p = file_.parent_path() / p;
+      if (p.is_relative()) p = dir_ / p;
       exp_.plugin_paths.push_back(p.lexically_normal());
       host_.addSearchPath(p);
     }
@@ -185,12 +186,24 @@ class Loader {
     auto user_issues = info->schema->validate(user, f(), path, false);
     issues_.insert(issues_.end(), user_issues.begin(), user_issues.end());
     spec.params = deepMerge(info->schema->defaults(), user);
+    resolvePaths(*info->schema, spec.params);
     for (const config::ParamSpec& p : info->schema->params) {
       if (p.required && !spec.params[p.name]) {
         issue(block, path + "." + p.name, "required parameter is missing (" + p.description + ")");
       }
     }
     return spec;
+  }
+
+  // Parameters marked `path: true` are stored absolute (relative ones name a file beside the
+  // experiment), so that the recorded config.yaml of a run re-runs from any folder.
+  void resolvePaths(const ParamSchema& schema, YAML::Node& params) const {
+    for (const ParamSpec& p : schema.params) {
+      const YAML::Node value = static_cast<const YAML::Node&>(params)[p.name];
+      if (!p.path || !value || !value.IsScalar() || value.Scalar().empty()) continue;
+      const fs::path given = value.Scalar();
+      if (given.is_relative()) params[p.name] = (dir_ / given).lexically_normal().string();
+    }
   }
 
   void readSection(const YAML::Node& section, const std::string& name, plugin::PluginKind kind,
@@ -260,6 +273,7 @@ class Loader {
   }
 
   fs::path file_;
+  fs::path dir_;  // the experiment's folder, absolute: relative paths resolve against it
   plugin::PluginHost& host_;
   Experiment exp_;
   std::vector<ValidationIssue> issues_;
@@ -303,8 +317,12 @@ YAML::Node effectiveConfig(const Experiment& e) {
     ablation.push_back(pair);
   }
   root["ablation"] = ablation;
-  if (e.observation && !e.observation.IsNull()) root["observation"] = YAML::Clone(e.observation);
-  if (e.evaluation && !e.evaluation.IsNull()) root["evaluation"] = YAML::Clone(e.evaluation);
+  // The runner's settings with their defaults merged (as given where they do not parse: a loaded
+  // experiment has validated them).
+  auto observation = observe::ObserverParams::fromYaml(e.observation);
+  root["observation"] = observation ? observation->toYaml() : YAML::Clone(e.observation);
+  auto evaluation = pipeline::EvaluationSettings::fromYaml(e.evaluation);
+  root["evaluation"] = evaluation ? evaluation->toYaml() : YAML::Clone(e.evaluation);
   if (e.drive && !e.drive.IsNull()) root["drive"] = YAML::Clone(e.drive);
   return root;
 }

@@ -77,10 +77,10 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
     const std::string key = kv.first.as<std::string>();
     if (key != "type" && key != "default" && key != "required" && key != "min" && key != "max" &&
         key != "enum" && key != "description" && key != "items" && key != "parameters" &&
-        key != "open") {
+        key != "open" && key != "path") {
       return bad("unknown schema key '" + key +
                  "' (allowed: type, default, required, min, max, enum, description, items, "
-                 "parameters, open)");
+                 "parameters, open, path)");
     }
   }
   if (!node["type"]) return bad("missing 'type'");
@@ -98,6 +98,7 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
     if (node["min"]) spec.min = node["min"].as<double>();
     if (node["max"]) spec.max = node["max"].as<double>();
     if (node["open"]) spec.open = node["open"].as<bool>();
+    if (node["path"]) spec.path = node["path"].as<bool>();
     if (node["enum"]) {
       for (const auto& v : node["enum"]) spec.enum_values.push_back(v.as<std::string>());
     }
@@ -112,6 +113,7 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
     return bad(std::string("malformed schema entry: ") + e.what());
   }
   if (spec.type == ParamType::kList && !node["items"]) return bad("a list needs 'items'");
+  if (spec.path && spec.type != ParamType::kString) return bad("'path: true' needs type string");
   if (node["parameters"]) {
     if (spec.type != ParamType::kMap) return bad("'parameters' is only allowed for type map");
     auto nested = parseParameters(node["parameters"], origin, path);

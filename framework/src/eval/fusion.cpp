@@ -97,6 +97,15 @@ core::Expected<FusionParams> FusionParams::fromYaml(const YAML::Node& node) {
   return p;
 }
 
+YAML::Node FusionParams::toYaml() const {
+  YAML::Node n(YAML::NodeType::Map);
+  n["lookahead_m"] = lookahead_m;
+  n["window_steps"] = window_steps;
+  n["prior_variance_m2"] = prior_variance_m2;
+  n["variance_growth_m2_per_m"] = variance_growth_m2_per_m;
+  return n;
+}
+
 FusedTrajectory fuseTrajectory(const std::vector<PlanStep>& steps, const FusionParams& params) {
   FusedTrajectory out;
   if (!params.validate().isOk()) {

@@ -101,6 +101,32 @@ core::Expected<ObserverParams> ObserverParams::fromYaml(const YAML::Node& node) 
   return p;
 }
 
+YAML::Node ObserverParams::toYaml() const {
+  static const std::map<FreeSpaceSource, const char*> kFreeSpace = {
+      {FreeSpaceSource::kNone, "none"},
+      {FreeSpaceSource::kLabels, "labels"},
+      {FreeSpaceSource::kGeometric, "geometric"}};
+  YAML::Node n(YAML::NodeType::Map);
+  n["resolution_m"] = bev.geometry.resolution_m;
+  n["rows"] = bev.geometry.rows;
+  n["cols"] = bev.geometry.cols;
+  n["sensor_height_m"] = bev.sensor_height_m;
+  n["z_min_m"] = bev.z_min_m;
+  n["z_max_m"] = bev.z_max_m;
+  n["past_scans"] = past_scans;
+  n["free_space"] = kFreeSpace.at(free_space);
+  YAML::Node drivable(YAML::NodeType::Sequence);
+  drivable.SetStyle(YAML::EmitterStyle::Flow);
+  for (std::uint16_t c : label_free_space.drivable) drivable.push_back(c);
+  n["drivable_classes"] = drivable;
+  n["route_alignment"] = route_alignment == RouteAlignment::kDtw ? "dtw" : "causal";
+  n["swath_m"] = route.swath_m;
+  n["rdp_epsilon_m"] = route.rdp_epsilon_m;
+  n["curve"] = curve.kind == CurveKind::kPiecewiseCubic ? "piecewise_cubic" : "paper_quadratic";
+  n["clip_distance"] = initial.clip_distance;
+  return n;
+}
+
 std::vector<std::size_t> selectScanIndices(std::size_t run_length, int n) {
   std::vector<std::size_t> out;
   if (run_length == 0) return out;

@@ -301,7 +301,8 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
   auto driver = PluginSet::createDriver(experiment, host, logger);
   if (!driver) return driver.status();
 
-  const RunInfo info = runInfoOf(experiment, setup.value());
+  RunInfo info = runInfoOf(experiment, setup.value());
+  info.provenance = runProvenance(experiment, host, setup->plugins);
   auto sink = ResultSink::open(options.out_dir, setup->pairs, setup->settings.metric.definition,
                                *logger, info.config_hashes);
   if (!sink) return sink.status();

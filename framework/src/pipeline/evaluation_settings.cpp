@@ -1,5 +1,7 @@
 #include "orfield/pipeline/evaluation_settings.hpp"
 
+#include "orfield/eval/fusion.hpp"
+
 #include <set>
 #include <string>
 
@@ -88,6 +90,22 @@ core::Expected<EvaluationSettings> EvaluationSettings::fromYaml(const YAML::Node
   }
   ORFIELD_RETURN_IF_ERROR(s.validate());
   return s;
+}
+
+YAML::Node EvaluationSettings::toYaml() const {
+  YAML::Node n(YAML::NodeType::Map);
+  n["metrics"] = metrics_enabled ? std::string(eval::metricDefinitionName(metric.definition))
+                                 : std::string("none");
+  n["hit_threshold_m"] = metric.hit_threshold_m;
+  n["ground_truth"]["window_half_m"] = ground_truth.window_half_m;
+  n["ground_truth"]["rdp_epsilon_m"] = ground_truth.rdp_epsilon_m;
+  n["ground_truth"]["uturn_cos"] = ground_truth.uturn_cos;
+  n["time_budget_ms"] = time_budget_ms;
+  n["viz_every"] = viz_every;
+  n["viz_max_frames"] = viz_max_frames;
+  auto f = eval::FusionParams::fromYaml(fusion);
+  n["fusion"] = f ? f->toYaml() : YAML::Clone(fusion);
+  return n;
 }
 
 }  // namespace orfield::pipeline

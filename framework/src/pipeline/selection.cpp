@@ -46,6 +46,17 @@ core::Expected<FrameSelection> FrameSelection::parse(const std::string& text) {
   FrameSelection s;
   const std::vector<std::string> parts = splitColons(text);
   if (parts.size() > 3) return core::invalidArgument("--frames '" + text + "': expected A:B:STEP");
+  if (parts.size() == 1) {  // N: the first N frames, as 0:N
+    auto n = parseInt(text, "--frames '" + text + "'");
+    if (!n) return n.status();
+    if (n.value() < 1) {
+      return core::invalidArgument("--frames '" + text +
+                                   "': a single number N is the first N frames (0:N) and must be "
+                                   ">= 1");
+    }
+    s.end = n.value();
+    return s;
+  }
   auto read = [&](std::size_t i, std::int64_t* out) -> core::Status {
     if (i >= parts.size() || parts[i].empty()) return core::Status::ok();
     auto v = parseInt(parts[i], "--frames '" + text + "'");

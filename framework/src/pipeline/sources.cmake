@@ -27,4 +27,20 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/drive.cpp
   ${CMAKE_CURRENT_LIST_DIR}/drive_record.cpp
   ${CMAKE_CURRENT_LIST_DIR}/drive_report.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/provenance.cpp
 )
+
+# run.json records the git revision of the source tree (provenance.cpp), read at configure time.
+find_program(ORFIELD_GIT_EXECUTABLE git)
+set(ORFIELD_SOURCE_REVISION unknown)
+if(ORFIELD_GIT_EXECUTABLE)
+  execute_process(COMMAND "${ORFIELD_GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD
+                  OUTPUT_VARIABLE _orfield_rev OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _orfield_rev_rc ERROR_QUIET)
+  if(_orfield_rev_rc EQUAL 0 AND _orfield_rev MATCHES "^[0-9a-f]+$")
+    set(ORFIELD_SOURCE_REVISION "${_orfield_rev}")
+  endif()
+endif()
+configure_file(${CMAKE_CURRENT_LIST_DIR}/source_revision.hpp.in
+               "${PROJECT_BINARY_DIR}/generated/private/source_revision.hpp" @ONLY)
+target_include_directories(orfield_framework PRIVATE "${PROJECT_BINARY_DIR}/generated/private")

@@ -137,6 +137,17 @@ core::Status writeRunInfo(const std::filesystem::path& dir, const RunInfo& info)
   j["pairs"] = nlohmann::json::array();
   for (const auto& [f, p] : info.pairs) j["pairs"].push_back({f, p});
   j["notes"] = info.notes;
+  j["source_revision"] = info.provenance.source_revision;
+  j["framework_version"] = info.provenance.framework_version;
+  j["plugins"] = nlohmann::json::array();
+  for (const PluginLibraryRecord& r : info.provenance.plugins) {
+    j["plugins"].push_back({{"type", r.type},
+                            {"kind", r.kind},
+                            {"library", r.library},
+                            {"version", r.version},
+                            {"fingerprint", r.fingerprint},
+                            {"sha256", r.sha256}});
+  }
   if (!info.config_hashes.empty()) {
     j["config_hashes"] = nlohmann::json::array();
     for (const PairConfigHash& h : info.config_hashes) {
@@ -168,6 +179,13 @@ core::Expected<RunInfo> readRunInfo(const std::filesystem::path& dir) {
     for (const auto& p : j.at("pairs"))
       info.pairs.emplace_back(p.at(0).get<std::string>(), p.at(1).get<std::string>());
     info.notes = j.value("notes", std::vector<std::string>{});
+    info.provenance.source_revision = j.value("source_revision", std::string());
+    info.provenance.framework_version = j.value("framework_version", std::string());
+    for (const auto& p : j.value("plugins", nlohmann::json::array())) {
+      info.provenance.plugins.push_back({p.value("type", ""), p.value("kind", ""),
+                                         p.value("library", ""), p.value("version", ""),
+                                         p.value("fingerprint", ""), p.value("sha256", "")});
+    }
     if (j.contains("config_hashes")) {
       for (const auto& h : j.at("config_hashes")) {
         info.config_hashes.push_back(

@@ -4,6 +4,7 @@ parameters:
   root:
     type: string
     required: true
+    path: true
     description: Dataset root holding sequences/NN/ (relative paths resolve against the experiment's folder).
   sequence:
     type: string

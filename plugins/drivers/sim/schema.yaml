@@ -4,6 +4,7 @@ parameters:
   config:
     type: string
     default: ""
+    path: true
     description: Simulator config (configs/sim/*.yaml; relative to the experiment's folder). Empty = built-in defaults.
   seed:
     type: int

@@ -97,7 +97,12 @@ TEST(FrameSelectionTest, ParsesRangesAndRejectsBadText) {
   ASSERT_TRUE(every5.hasValue());
   EXPECT_TRUE(every5->contains(100000));
   EXPECT_FALSE(every5->contains(3));
-  for (const char* bad : {"a:b", "5:5", "0:10:0", "1:2:3:4", "-1:"}) {
+  auto first6 = FrameSelection::parse("6");  // N = the first N frames, as simulate --frames N
+  ASSERT_TRUE(first6.hasValue());
+  EXPECT_TRUE(first6->contains(0));
+  EXPECT_TRUE(first6->contains(5));
+  EXPECT_FALSE(first6->contains(6));
+  for (const char* bad : {"a:b", "5:5", "0:10:0", "1:2:3:4", "-1:", "0", "-3", "x"}) {
     auto r = FrameSelection::parse(bad);
     ASSERT_FALSE(r.hasValue()) << bad;
     EXPECT_NE(r.status().message().find(bad), std::string::npos) << r.status().message();

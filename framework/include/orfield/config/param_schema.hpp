@@ -32,6 +32,9 @@ struct ParamSpec {
   std::string description;
   std::shared_ptr<const ParamSchema> nested;  // kMap with declared parameters
   bool open = false;                          // kMap that accepts any keys (forwarded verbatim)
+  // kString naming a file or folder: the loader resolves a relative value against the
+  // experiment's folder and stores it absolute, so that a recorded config re-runs from anywhere.
+  bool path = false;
 };
 
 // One problem found while validating; where = "file:line:col" or the schema's name.

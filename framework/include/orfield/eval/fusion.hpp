@@ -41,6 +41,8 @@ struct ORFIELD_API FusionParams {
   // the defaults); an unknown key or a value of the wrong type is an error naming the key. The
   // result is validated.
   static core::Expected<FusionParams> fromYaml(const YAML::Node& node);
+  // The four keys with their values here (fromYaml(toYaml()) gives these parameters).
+  YAML::Node toYaml() const;
 };
 
 // One time step: the ego pose in the map frame and the plan made there, in that step's ego frame

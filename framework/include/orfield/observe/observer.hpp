@@ -42,6 +42,8 @@ struct ORFIELD_API ObserverParams {
   // (causal|dtw), swath_m, rdp_epsilon_m, curve (paper_quadratic|piecewise_cubic),
   // clip_distance.
   static core::Expected<ObserverParams> fromYaml(const YAML::Node& node);
+  // Every key fromYaml reads, with its value here: fromYaml(toYaml()) gives these parameters.
+  YAML::Node toYaml() const;
 };
 
 class ORFIELD_API Observer {

@@ -26,6 +26,9 @@ struct ORFIELD_API EvaluationSettings {
   // Keys: metrics (paper|arc_length|none), hit_threshold_m, ground_truth {window_half_m,
   // rdp_epsilon_m, uturn_cos}, time_budget_ms, viz_every, viz_max_frames, fusion {...}.
   static core::Expected<EvaluationSettings> fromYaml(const YAML::Node& node);
+  // Every key with its value here, fusion with its defaults merged (fromYaml(toYaml()) gives
+  // these settings; an invalid fusion map is kept as given).
+  YAML::Node toYaml() const;
 };
 
 }  // namespace orfield::pipeline

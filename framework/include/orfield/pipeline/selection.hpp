@@ -23,7 +23,8 @@ struct ORFIELD_API FrameSelection {
   std::int64_t step = 1;
 
   bool contains(std::int64_t index) const;
-  // "A:B:STEP", "A:B", "A:", ":B", "::5"; errors name the text.
+  // "A:B:STEP", "A:B", "A:", ":B", "::5" (B exclusive, an omitted end is open), or "N" for the
+  // first N frames (0:N): what --frames means in every subcommand. Errors name the text.
   static core::Expected<FrameSelection> parse(const std::string& text);
 };
 

@@ -2,7 +2,8 @@
 // 10 m and 20 m, both metric definitions side by side, failures counted), summary.tex (the
 // paper's table: rows = sequences, columns = methods, a block per metric and radius, best in
 // bold) and timing.md (median ms per stage and method, and the frame cost against the sum of its
-// parts). Also run.json, the run's description that `orfield merge` reads back.
+// parts). Also run.json, the run's description that `orfield merge` reads back, with the
+// run's provenance (the plugin libraries that ran, the source revision).
 #pragma once
 
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "orfield/eval/metrics.hpp"
 #include "orfield/export.hpp"
 #include "orfield/pipeline/config_hash.hpp"
+#include "orfield/pipeline/provenance.hpp"
 #include "orfield/pipeline/result_record.hpp"
 
 namespace orfield::pipeline {
@@ -24,6 +26,8 @@ struct RunInfo {
   bool metrics_enabled = true;
   std::vector<std::pair<std::string, std::string>> pairs;  // (field id, planner id), table order
   std::vector<std::string> notes;                          // lines added to summary.md
+  // The plugin libraries that ran and the source revision (empty in an older folder).
+  Provenance provenance;
   std::vector<PairConfigHash> config_hashes;  // per pair (empty: a folder of an older orfield)
 };
 
