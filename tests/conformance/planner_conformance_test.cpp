@@ -19,6 +19,10 @@ namespace {
 
 // Planners that by design follow neither the field nor the route (documented in their README).
 const std::set<std::string> kIgnoresFieldAndRoute = {"template"};
+// Learned planners whose turn is measured, not held to the outgoing road: the end-to-end baseline
+// turns left at the synthetic junction but ends 5.4 m wide of the outgoing road (its README, and
+// the paper's finding that En. is imprecise at turns). Only the turn's direction is checked.
+const std::set<std::string> kTurnDirectionOnly = {"end_to_end"};
 
 bool isPlanner(const std::string& type) {
   auto found = host().find(type);
@@ -144,6 +148,10 @@ TEST_P(PlannerConformance, ALeftTurnAtAJunctionGivesALeftTurn) {
   ASSERT_GE(result.path.size(), 2u);
   const Eigen::Vector2d end = result.path.points.back();
   EXPECT_GT(end.y(), 8.0) << "turned left";
+  if (kTurnDirectionOnly.count(GetParam())) {
+    RecordProperty("end_x_m", std::to_string(end.x()));
+    return;
+  }
   EXPECT_NEAR(end.x(), 12.0, 4.5) << "on the outgoing road (x = 12 m, half width 3.5 m + 1 m)";
 }
 

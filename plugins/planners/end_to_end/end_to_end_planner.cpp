@@ -41,13 +41,25 @@ class EndToEndPlanner : public orfield::plugin::Planner {
     result->debug = {};
     result->debug.status = PlanStatus::kInvalidInput;
     ORFIELD_RETURN_IF_ERROR(checkInput(request));
+    const auto elapsed_ms = [&t0] {
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+          .count();
+    };
+    if (request.time_budget_ms < inference_ms_) {  // cannot stop a forward pass half-way
+      result->path = fromStart(routeAhead(*request.observation), request.start);
+      result->debug.status = PlanStatus::kApproximateSolution;
+      result->debug.note = "budget " + std::to_string(request.time_budget_ms) + " ms < inference " +
+                           std::to_string(inference_ms_) + " ms: followed the route window";
+      result->debug.time_ms = elapsed_ms();
+      return Status::ok();
+    }
     auto path = model_->predictPath(*request.observation, threads_);
     if (!path) return path.status().withContext("end_to_end");
     result->path = fromStart(*path, request.start);
     result->debug.status = PlanStatus::kExactSolution;
     result->debug.iterations = 1;
-    result->debug.time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    result->debug.time_ms = elapsed_ms();
+    inference_ms_ = 0.8 * inference_ms_ + 0.2 * result->debug.time_ms;
     result->debug.note = "predicted " + std::to_string(path->size() - 1) + " waypoints";
     return Status::ok();
   }
@@ -55,12 +67,35 @@ class EndToEndPlanner : public orfield::plugin::Planner {
  private:
   // One forward on zeros: LibTorch allocates its buffers on the first call, which would
   // otherwise make the first frame several times slower than the others.
-  Status warmUp() const {
+  // Also measures the time of a forward pass: the first estimate of inference_ms_.
+  Status warmUp() {
     const auto& c = model_->card();
     const std::vector<float> zeros(
         static_cast<std::size_t>(c.network.inputChannels()) * c.rows * c.cols, 0.f);
+    ORFIELD_RETURN_IF_ERROR(model_->predictWaypoints(zeros, threads_).status());
+    const auto t0 = std::chrono::steady_clock::now();
     auto w = model_->predictWaypoints(zeros, threads_);
+    inference_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return w ? Status::ok() : w.status().withContext("end_to_end: warm-up");
+  }
+
+  // The best effort when the budget is shorter than a forward pass: the route window from its
+  // matched point on, up to the network's reach.
+  orfield::core::Path routeAhead(const orfield::core::Observation& obs) const {
+    const auto& spec = model_->card().network;
+    const double reach_m = spec.waypoints * spec.waypoint_spacing_m;
+    orfield::core::Path out;
+    out.points.emplace_back(0.0, 0.0);
+    double length = 0.0;
+    const auto& pts = obs.route_window.points;
+    for (std::size_t i = std::min(obs.route_matched, pts.size()); i < pts.size(); ++i) {
+      if (pts[i].x() <= 0.0 && out.size() == 1) continue;  // behind the ego
+      length += (pts[i] - out.points.back()).norm();
+      out.points.push_back(pts[i]);
+      if (length >= reach_m) break;
+    }
+    return out;
   }
 
   Status checkInput(const orfield::plugin::PlanRequest& request) const {
@@ -91,6 +126,7 @@ class EndToEndPlanner : public orfield::plugin::Planner {
   }
 
   int threads_ = 1;
+  double inference_ms_ = 0.0;  // running estimate of one forward pass (warm-up, then each call)
   std::unique_ptr<orfield::learn::TrajectoryModel> model_;
 };
 

@@ -55,6 +55,7 @@ TEST(EndToEndPlugin, ReturnsTheNetworksWaypointsFromTheStartPose) {
   const orfield::core::Observation obs = straightRoad();
   orfield::plugin::PlanRequest request;
   request.observation = &obs;
+  request.time_budget_ms = 1e5;  // always time for a forward pass, however busy the machine
   orfield::plugin::PlanResult at_origin;
   ASSERT_TRUE(planner->plan(request, &at_origin).isOk());
   ASSERT_EQ(at_origin.path.size(), 21u) << "the ego and 20 waypoints";
@@ -78,6 +79,7 @@ TEST(EndToEndPlugin, BadInputIsAStatus) {
   auto planner = untrainedPlanner(host, dir);
   ASSERT_TRUE(planner);
   orfield::plugin::PlanRequest request;
+  request.time_budget_ms = 1e5;
   orfield::plugin::PlanResult result;
   auto none = planner->plan(request, &result);
   EXPECT_NE(none.message().find("needs the observation"), std::string::npos) << none.message();
@@ -94,6 +96,24 @@ TEST(EndToEndPlugin, BadInputIsAStatus) {
   const auto nan = planner->plan(request, &result);
   EXPECT_NE(nan.message().find("non-finite BEV intensity at cell (10, 20)"), std::string::npos)
       << nan.message();
+}
+
+TEST(EndToEndPlugin, ABudgetShorterThanAForwardPassFollowsTheRouteWindow) {
+  ModelDir dir;
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner = untrainedPlanner(host, dir);
+  ASSERT_TRUE(planner);
+  const orfield::core::Observation obs = straightRoad();
+  orfield::plugin::PlanRequest request;
+  request.observation = &obs;
+  request.time_budget_ms = 1e-6;
+  orfield::plugin::PlanResult result;
+  ASSERT_TRUE(planner->plan(request, &result).isOk());
+  EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kApproximateSolution);
+  EXPECT_NE(result.debug.note.find("followed the route window"), std::string::npos);
+  ASSERT_EQ(result.path.size(), 2u) << "the ego, then the route point 30 m ahead";
+  EXPECT_EQ(result.path.points.front(), Eigen::Vector2d::Zero());
+  EXPECT_EQ(result.path.points.back(), Eigen::Vector2d(30, 0));
 }
 
 TEST(EndToEndPlugin, AMissingOrFieldModelIsAConfigureError) {

@@ -3,6 +3,7 @@ parameters:
   model:
     type: string
     default: ""
+    path: true
     description: Weights file (.pt) of a trajectory_cnn with its card (.json) beside it; relative to the experiment's folder. Empty = the shipped model (share/orfield/models/end_to_end.pt of the build or install tree).
   threads:
     type: int

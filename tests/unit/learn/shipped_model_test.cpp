@@ -12,6 +12,7 @@
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/learn/field_model.hpp"
 #include "orfield/learn/shipped_model.hpp"
+#include "orfield/learn/trajectory_model.hpp"
 
 namespace orfield::learn {
 namespace {
@@ -63,6 +64,53 @@ TEST(ShippedModel, GivesTheStoredReferenceOutput) {
                 kTolerance)
         << "cell (" << r << ", " << c << ")";
   }
+}
+
+}  // namespace
+}  // namespace orfield::learn
+
+// The shipped end-to-end baseline (models/end_to_end.pt, found as the `end_to_end` planner finds
+// it): it loads as a trajectory_cnn on the paper's grid and gives the stored reference waypoints
+// for the same synthetic road (shipped_end_to_end_reference.json, tolerance 1e-3 m); regenerate
+// as above after retraining.
+namespace orfield::learn {
+namespace {
+
+const std::filesystem::path kEndToEndReference =
+    std::filesystem::path(ORFIELD_SOURCE_DIR) /
+    "tests/unit/learn/shipped_end_to_end_reference.json";
+
+TEST(ShippedEndToEndModel, LoadsAndGivesTheStoredReferenceWaypoints) {
+  auto path = shippedModelPath(kShippedTrajectoryModelName);
+  ASSERT_TRUE(path) << path.status().toString();
+  auto m = TrajectoryModel::load(*path);
+  ASSERT_TRUE(m) << m.status().toString();
+  EXPECT_TRUE(m->card().checkGrid(core::GridGeometry::centred(0.16, 400, 400)).isOk());
+  EXPECT_GT(m->card().training.iterations, 0);
+  EXPECT_LT(m->card().training.final_val_loss, m->card().training.identity_val_loss)
+      << "the shipped model beats following the OSM route on its validation set";
+  core::Observation obs =
+      test::roadObservation(core::GridGeometry::centred(0.16, m->card().rows, m->card().cols));
+  obs.route_window.points = {{-20, 0}, {30, 0}};
+  auto path_out = m->predictPath(obs, 1);
+  ASSERT_TRUE(path_out) << path_out.status().toString();
+  if (std::getenv("ORFIELD_WRITE_SHIPPED_REFERENCE")) {
+    nlohmann::json j{{"tolerance_m", 1e-3}, {"waypoints", nlohmann::json::array()}};
+    for (const auto& p : path_out->points) j["waypoints"].push_back({p.x(), p.y()});
+    ASSERT_TRUE(io::writeFileAtomic(kEndToEndReference, j.dump(1) + "\n").isOk());
+    FAIL() << "wrote " << kEndToEndReference
+           << "; run again without ORFIELD_WRITE_SHIPPED_REFERENCE";
+  }
+  std::ifstream file(kEndToEndReference);
+  ASSERT_TRUE(file) << kEndToEndReference << " is missing";
+  const nlohmann::json ref = nlohmann::json::parse(file);
+  ASSERT_EQ(ref["waypoints"].size(), path_out->size());
+  for (std::size_t i = 0; i < path_out->size(); ++i) {
+    EXPECT_NEAR(path_out->points[i].x(), ref["waypoints"][i][0].get<double>(), 1e-3) << i;
+    EXPECT_NEAR(path_out->points[i].y(), ref["waypoints"][i][1].get<double>(), 1e-3) << i;
+  }
+  EXPECT_GT(path_out->points.back().x(), 15.0) << "a straight road: it drives ahead";
+  EXPECT_LT(std::abs(path_out->points.back().y()), 3.0) << "and stays on the road";
 }
 
 }  // namespace
