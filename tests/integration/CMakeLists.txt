@@ -54,3 +54,10 @@ add_test(NAME cli.out_of_memory_is_a_message_and_exit_3_not_an_abort
 set_tests_properties(cli.out_of_memory_is_a_message_and_exit_3_not_an_abort PROPERTIES
                      LABELS integration TIMEOUT 300 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
                      ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+# Chaos (issue 16): the demo ablation killed with kill -9 three times at random moments and
+# resumed gives the rows of an uninterrupted run, each (frame, pair) once (chaos_test.sh).
+add_test(NAME cli.ablate_killed_at_random_moments_resumes_to_the_same_rows
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/chaos_test.sh" "${_cli}")
+set_tests_properties(cli.ablate_killed_at_random_moments_resumes_to_the_same_rows PROPERTIES
+                     LABELS integration TIMEOUT 600 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                     ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "orfield/geo/enu.hpp"
@@ -209,6 +210,39 @@ core::Status checkSearchSize(const std::vector<double>& gt, const std::vector<do
       "coarse_step_s / fine_step_s");
 }
 
+double extentFromFirst(const std::vector<Eigen::Vector2d>& xy) {
+  double e = 0.0;
+  for (const Eigen::Vector2d& p : xy) e = std::max(e, (p - xy.front()).norm());
+  return e;
+}
+
+// A GPS track that does not move cannot fix the rotation: every rotation fits it equally badly
+// (a stationary track registered with a 231 m residual, issue 16 item 8).
+core::Status checkTrackMoves(const std::vector<Eigen::Vector2d>& gxy,
+                             const std::vector<core::Pose3>& poses) {
+  std::vector<Eigen::Vector2d> pxy;
+  for (const core::Pose3& p : poses) pxy.push_back(p.translation().head<2>());
+  const double track = extentFromFirst(gxy), driven = extentFromFirst(pxy);
+  if (track >= kMinTrackExtent_m || driven <= kMinTrackExtent_m) return core::Status::ok();
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "the GPS track is stationary: its %zu samples stay within %.2f m of the first "
+                "while the poses move %.1f m (a track must move at least %.0f m to be registered)",
+                gxy.size(), track, driven, kMinTrackExtent_m);
+  return core::invalidArgument(buf);
+}
+
+core::Status checkResidual(const Fit& best) {
+  if (best.median <= kMaxMedianResidual_m) return core::Status::ok();
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "registration failed: the median cross-track residual is %.1f m (p90 %.1f m) over "
+                "%zu poses, more than %.0f m: the GPS track does not follow these poses (another "
+                "drive, or a stationary or broken track?)",
+                best.median, best.p90, best.matched, kMaxMedianResidual_m);
+  return core::failedPrecondition(buf);
+}
+
 }  // namespace
 
 core::Status RegistrationParams::validate() const {
@@ -267,6 +301,7 @@ core::Expected<RegistrationResult> registerRoute(const std::vector<io::GpsSample
     gt.push_back(s.time_s);
     gxy.push_back(enu->toXY(s.lat_deg, s.lon_deg));
   }
+  ORFIELD_RETURN_IF_ERROR(checkTrackMoves(gxy, poses));
   const double gps_span = gt.back() - gt.front();
   const double seq_span = times_s.back() - times_s.front();
   // Offsets that keep most of the sequence inside the track (10 % may hang over either end).
@@ -314,6 +349,7 @@ core::Expected<RegistrationResult> registerRoute(const std::vector<io::GpsSample
                                  params.keep_fraction);
   if (refined.median < chosen.median) chosen = refined;
   best = chosen;
+  ORFIELD_RETURN_IF_ERROR(checkResidual(best));
 
   RegistrationResult out;
   out.enu_to_poses = best.t;

@@ -48,6 +48,22 @@ core::Status checkRigid(const Eigen::Matrix4d& m, const std::filesystem::path& f
   return core::parseError(where(file, line) + buf);
 }
 
+// Coordinates beyond kMaxPlausibleCoordinate_m (1e300 parses as a finite number) are an error:
+// squared distances overflow to inf and every grid index downstream is garbage.
+core::Status checkPlausible(const double* v, std::size_t count, const char* what,
+                            const std::filesystem::path& file, std::size_t line) {
+  for (std::size_t k = 0; k < count; ++k) {
+    if (std::abs(v[k]) <= kMaxPlausibleCoordinate_m) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  ": %s %.6g m is not a plausible coordinate (|value| <= %.0e m, the local frame "
+                  "of scan 0)",
+                  what, v[k], kMaxPlausibleCoordinate_m);
+    return core::parseError(where(file, line) + buf);
+  }
+  return core::Status::ok();
+}
+
 std::string num(double v) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.12e", v);
@@ -130,6 +146,8 @@ core::Expected<std::vector<Eigen::Matrix4d>> readPoses(const std::filesystem::pa
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) m(r, c) = v[r * 4 + c];
     ORFIELD_RETURN_IF_ERROR(checkRigid(m, file, line));
+    const double t[3] = {v[3], v[7], v[11]};
+    ORFIELD_RETURN_IF_ERROR(checkPlausible(t, 3, "translation", file, line));
     poses.push_back(m);
     return core::Status::ok();
   });
@@ -170,7 +188,18 @@ core::Expected<core::Path> readGuidance(const std::filesystem::path& file) {
     }
     double v[3] = {0, 0, 0};
     ORFIELD_RETURN_IF_ERROR(parseNumbers(fields, 0, fields.size(), v, file, line));
-    route.points.emplace_back(v[0], v[1]);
+    ORFIELD_RETURN_IF_ERROR(checkPlausible(v, fields.size(), "route point coordinate", file, line));
+    const Eigen::Vector2d p(v[0], v[1]);
+    if (!route.points.empty() && (p - route.points.back()).norm() > kMaxGuidanceSegment_m) {
+      char buf[220];
+      std::snprintf(buf, sizeof buf,
+                    ": route vertex %zu (%.3f, %.3f) is %.1f m from the previous one, more than "
+                    "%.0f m (guidance_osm.txt is sampled every 0.5 m): a far-off vertex?",
+                    route.points.size(), p.x(), p.y(), (p - route.points.back()).norm(),
+                    kMaxGuidanceSegment_m);
+      return core::parseError(where(file, line) + buf);
+    }
+    route.points.push_back(p);
     return core::Status::ok();
   });
   if (!st) return st;

@@ -6,6 +6,7 @@
 #include "orfield/eval/category.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
+#include "orfield/observe/route_fit.hpp"
 #include "orfield/pipeline/frame_stages.hpp"
 #include "orfield/pipeline/frame_stream.hpp"
 #include "orfield/pipeline/progress.hpp"
@@ -42,6 +43,44 @@ class RouteFiles {
  private:
   fs::path dir_;
   std::set<std::string> written_;
+};
+
+// The route-to-trajectory check of every sequence (issue 16 item 8), on the whole streamed
+// trajectory, resumed and other shards' frames included: a route far from it (the causal
+// localiser then finds no match and every row fails) or reversed is warned about at the end of
+// the sequence, naming the distance or the cosine.
+class RouteCheck {
+ public:
+  RouteCheck(AblationSummary* summary, spdlog::logger& logger)
+      : summary_(summary), logger_(logger) {}
+  void add(const core::Frame& frame) {
+    if (frame.sequence != sequence_) finish();
+    sequence_ = frame.sequence;
+    if (!route_) route_ = frame.route;
+    trajectory_.points.push_back(frame.pose.translation().head<2>());
+  }
+  void finish() {
+    if (route_ && route_->size() >= 2 && !trajectory_.points.empty()) {
+      const observe::RouteFit fit = observe::assessRouteFit(trajectory_, *route_);
+      const std::string what = "sequence " + sequence_;
+      std::optional<std::string> warning = observe::routeDirectionWarning(fit, what);
+      const core::Status far = observe::checkRouteDistance(fit, what);
+      if (!far.isOk()) warning = far.message();
+      if (warning) {
+        logger_.warn("{}", *warning);
+        summary_->route_warnings.push_back(*warning);
+      }
+    }
+    trajectory_.points.clear();
+    route_.reset();
+  }
+
+ private:
+  AblationSummary* summary_;
+  spdlog::logger& logger_;
+  std::string sequence_;
+  std::shared_ptr<const core::Path> route_;
+  core::Path trajectory_;
 };
 
 // One frame through the stages: observation, each field once, every pair's plan and metrics, the
@@ -215,6 +254,7 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
   FrameEvaluator evaluator(experiment, setup, viz, *logger);
   FrameStream stream(driver, logger);
   RouteFiles routes(options.out_dir);
+  RouteCheck route_check(summary, *logger);
   PoseHistory past;
   std::int64_t handled = 0, resumed_seen = 0;
   for (;;) {
@@ -224,6 +264,7 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
     if (!next) return next.status();
     const std::shared_ptr<core::Frame> frame = next.value();
     if (!frame) break;
+    route_check.add(*frame);
     const core::Pose2 ego = core::toPose2(frame->pose);
     const bool is_mine = mine.take(frame->index);
     ORFIELD_RETURN_IF_ERROR(routes.writeOnce(*frame));
@@ -241,6 +282,7 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
     progress.update(++handled, resumed_seen);
     past.push(ego);
   }
+  route_check.finish();
   progress.finish();
   return core::Status::ok();
 }
@@ -268,6 +310,7 @@ core::Status writeRunResults(const AblationOptions& options, const RunSetup& set
     info.notes.push_back(std::to_string(summary.driver_errors - summary.frames_read_failed) +
                          " other driver errors (retried; see the log)");
   }
+  for (const std::string& warning : summary.route_warnings) info.notes.push_back(warning);
   if (summary.unreadable_lines > 0) {
     info.notes.push_back(std::to_string(summary.unreadable_lines) +
                          " lines of metrics.jsonl could not be read back and were dropped");

@@ -4,6 +4,8 @@
 #include <memory>
 #include <vector>
 
+#include "orfield/observe/route_fit.hpp"
+
 namespace orfield::pipeline {
 namespace {
 
@@ -11,6 +13,7 @@ struct StreamedTrajectory {
   std::vector<std::int64_t> indices;  // frame index of each pose
   core::Path trajectory;              // map frame
   std::shared_ptr<const core::Path> route;
+  std::string sequence;  // of the first frame
 };
 
 core::Expected<StreamedTrajectory> streamTrajectory(plugin::Driver& driver) {
@@ -22,7 +25,7 @@ core::Expected<StreamedTrajectory> streamTrajectory(plugin::Driver& driver) {
     if (!st.isOk()) return st.withContext("route alignment pass");
     out.indices.push_back(frame.index);
     out.trajectory.points.push_back(frame.pose.translation().head<2>());
-    if (!out.route) out.route = frame.route;
+    if (!out.route) out.route = frame.route, out.sequence = frame.sequence;
   }
   return out;
 }
@@ -48,6 +51,11 @@ core::Status alignRouteByDtw(plugin::Driver& fresh_driver, observe::Observer* ob
   if (!streamed) return streamed.status();
   const StreamedTrajectory& s = streamed.value();
   if (!s.route || s.indices.empty()) return core::Status::ok();
+  // DTW aligns any route, however far: a route that does not belong to the trajectory would be
+  // aligned and scored as if it did. Refused (the frame loop warns about a reversed one).
+  ORFIELD_RETURN_IF_ERROR(
+      observe::checkRouteDistance(observe::assessRouteFit(s.trajectory, *s.route),
+                                  "route alignment (dtw), sequence " + s.sequence));
   const std::vector<std::size_t> matched = observe::dtwAlign(s.trajectory, *s.route);
   observer->setDtwAlignment(perFrameIndex(s.indices, matched));
   logger.info("route alignment: DTW over {} poses and {} route points", s.indices.size(),

@@ -103,6 +103,59 @@ TEST(RouteRegistration, AFarOffTimestampIsRefusedAtOnceNamingTheSample) {
   }
 }
 
+// Poses driving 200 m along x at 10 m/s for the sanity tests below.
+void straightDrive(std::vector<Pose3>* poses, std::vector<double>* times) {
+  for (int i = 0; i < 200; ++i) {
+    times->push_back(0.1 * i);
+    Pose3 p = Pose3::Identity();
+    p.translation() << 10.0 * times->back(), 0.0, 0.0;
+    poses->push_back(p);
+  }
+}
+
+// Issue 16 item 8: a stationary GPS track was registered (with a 231 m residual) and written.
+TEST(RouteRegistration, AStationaryTrackIsRefusedNamingItsExtent) {
+  std::vector<Pose3> poses;
+  std::vector<double> times;
+  straightDrive(&poses, &times);
+  auto enu = orfield::geo::LocalEnu::create(48.98, 8.39);
+  ASSERT_TRUE(enu);
+  std::vector<orfield::io::GpsSample> track;
+  for (int k = 0; k < 40; ++k) {
+    const Eigen::Vector3d lla = enu->reverse(0.1 * (k % 3), 0.05 * (k % 2));  // GPS jitter only
+    track.push_back({1.3e9 + k, lla.x(), lla.y(), 0.0});
+  }
+  auto r = orfield::geo::registerRoute(track, track, poses, times);
+  ASSERT_FALSE(r);
+  const std::string& m = r.status().message();
+  EXPECT_NE(m.find("the GPS track is stationary: its 40 samples stay within 0.21 m"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("the poses move 199.0 m"), std::string::npos) << m;
+}
+
+// A moving track of another drive (a 30 m circle against the straight poses) fits badly:
+// refused naming the residual and the threshold instead of writing a route.
+TEST(RouteRegistration, AResidualAboveTheThresholdIsRefusedNamingIt) {
+  std::vector<Pose3> poses;
+  std::vector<double> times;
+  straightDrive(&poses, &times);
+  auto enu = orfield::geo::LocalEnu::create(48.98, 8.39);
+  ASSERT_TRUE(enu);
+  std::vector<orfield::io::GpsSample> track;
+  for (int k = 0; k < 40; ++k) {
+    const double a = 2.0 * M_PI * k / 40.0;
+    const Eigen::Vector3d lla = enu->reverse(30.0 * std::cos(a), 30.0 * std::sin(a));
+    track.push_back({1.3e9 + k, lla.x(), lla.y(), 0.0});
+  }
+  auto r = orfield::geo::registerRoute(track, track, poses, times);
+  ASSERT_FALSE(r);
+  const std::string& m = r.status().message();
+  EXPECT_NE(m.find("registration failed: the median cross-track residual is"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("more than 10 m"), std::string::npos) << m;
+}
+
 TEST(RouteRegistrationRealData, Kitti08TrackRegistersWithMedianResidualUnder1_5m) {
   const std::filesystem::path data = ORFIELD_SHARED_DATA_DIR;
   const auto seq_dir = data / "kitti/sequences/08";

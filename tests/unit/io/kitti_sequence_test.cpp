@@ -100,6 +100,24 @@ TEST(KittiPoses, RejectsPosesThatAreNotRigidTransformsNamingFileAndLine) {
   std::filesystem::remove_all(dir);
 }
 
+// Issue 16 item 8: a pose at 1e300 m parsed as a finite number and was accepted.
+TEST(KittiPoses, RejectsAnImplausibleTranslationNamingFileLineAndBound) {
+  auto dir = orfield_test::freshDir("seq");
+  const std::string good = "1 0 0 0 0 1 0 0 0 0 1 0\n";
+  for (const char* line : {"1 0 0 1e300 0 1 0 0 0 0 1 0\n", "1 0 0 0 0 1 0 0 0 0 1 -2e7\n"}) {
+    orfield_test::writeText(dir / "poses.txt", good + line);
+    auto cam = orfield::io::readPoses(dir / "poses.txt");
+    ASSERT_FALSE(cam) << line;
+    const std::string& m = cam.status().message();
+    EXPECT_NE(m.find("poses.txt:2: translation"), std::string::npos) << m;
+    EXPECT_NE(m.find("not a plausible coordinate (|value| <= 1e+07 m"), std::string::npos) << m;
+  }
+  // 9000 km is far, but plausible.
+  orfield_test::writeText(dir / "poses.txt", good + "1 0 0 9e6 0 1 0 0 0 0 1 0\n");
+  EXPECT_TRUE(orfield::io::readPoses(dir / "poses.txt"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(KittiTimes, RejectsANonNumberAndTimeGoingBackwards) {
   auto dir = orfield_test::freshDir("seq");
   orfield_test::writeText(dir / "t1.txt", "0.0\n0.1\nabc\n");
@@ -121,6 +139,29 @@ TEST(KittiGuidance, RoundTripsARoute) {
   ASSERT_TRUE(read) << read.status().message();
   ASSERT_EQ(read->size(), 3u);
   EXPECT_DOUBLE_EQ(read->points[2].y(), 0.25);
+  std::filesystem::remove_all(dir);
+}
+
+// Issue 16 item 8: route points at 1e300 or NaN, and one far vertex among 0.5 m steps (a
+// guidance file whose extent made a 725 MB file downstream), were accepted.
+TEST(KittiGuidance, RejectsNonFiniteImplausibleAndFarVerticesNamingFileAndLine) {
+  auto dir = orfield_test::freshDir("seq");
+  const std::pair<const char*, const char*> cases[] = {
+      {"0 0 0\n0.5 0 0\n1e300 0 0\n", "guidance_osm.txt:3: route point coordinate 1e+300 m"},
+      {"0 0 0\n0.5 nan 0\n", "guidance_osm.txt:2: 'nan' is not a finite number"},
+      {"0 0 0\n0.5 0 0\n1 inf 0\n", "guidance_osm.txt:3: 'inf' is not a finite number"},
+      {"0 0 0\n0.5 0 0\n1 0 0\n1 5000 0\n1.5 0 0\n",
+       "guidance_osm.txt:4: route vertex 3 (1.000, 5000.000) is 5000.0 m from the previous one, "
+       "more than 1000 m"}};
+  for (const auto& [text, expected] : cases) {
+    orfield_test::writeText(dir / "guidance_osm.txt", text);
+    auto read = orfield::io::readGuidance(dir / "guidance_osm.txt");
+    ASSERT_FALSE(read) << text;
+    EXPECT_NE(read.status().message().find(expected), std::string::npos) << read.status().message();
+  }
+  // A 900 m straight segment (a long OSM way) is plausible.
+  orfield_test::writeText(dir / "guidance_osm.txt", "0 0 0\n900 0 0\n");
+  EXPECT_TRUE(orfield::io::readGuidance(dir / "guidance_osm.txt"));
   std::filesystem::remove_all(dir);
 }
 

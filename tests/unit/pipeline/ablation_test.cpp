@@ -500,5 +500,90 @@ TEST_F(AblationTest, EachPairKeepsItsPlannerStateAcrossTheFramesOfASequence) {
   }
 }
 
+// A replay sequence 05 of 12 poses driving 11 m along +x with `route` as its guidance.
+void writeRouteSequence(const fs::path& root, const core::Path& route) {
+  const fs::path seq = root / "kitti" / "sequences" / "05";
+  fs::create_directories(seq / "velodyne");
+  const io::KittiCalib calib = io::kittiOdometryCalib();
+  std::vector<core::Pose3> lidar;
+  for (int i = 0; i < 12; ++i) {
+    core::Pose3 p = core::Pose3::Identity();
+    p.translation() << 1.0 * i, 0.0, 0.0;
+    lidar.push_back(p);
+  }
+  std::ofstream(seq / "calib.txt") << io::formatCalib(calib);
+  std::ofstream(seq / "poses.txt") << io::formatPoses(io::lidarToCameraPoses(lidar, calib.tr));
+  std::ofstream(seq / "guidance_osm.txt") << io::formatGuidance(route);
+  core::PointCloud cloud;
+  cloud.points = {{5.f, 0.f, -1.7f, 0.2f}};
+  for (int i = 0; i < 12; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.bin", i);
+    std::ofstream(seq / "velodyne" / name, std::ios::binary) << io::encodeVelodyneBin(cloud);
+  }
+}
+
+std::string routeExperiment(const char* alignment) {
+  return std::string(
+             "name: route_check\n"
+             "driver: {plugin: replay, root: kitti, sequence: \"05\", "
+             "future_length_m: 5}\n"
+             "observation: {route_alignment: ") +
+         alignment +
+         "}\n"
+         "fields:\n  IOr: {plugin: initial}\n"
+         "planners:\n  Bez: {plugin: field_bezier}\n"
+         "ablation: [[IOr, Bez]]\n";
+}
+
+core::Path straightRoute(double from_x, double to_x, Eigen::Vector2d offset) {
+  core::Path route;
+  for (double x = from_x; from_x < to_x ? x <= to_x : x >= to_x; x += from_x < to_x ? 0.5 : -0.5)
+    route.points.push_back(Eigen::Vector2d(x, 0.0) + offset);
+  return route;
+}
+
+// Issue 16 item 8: a route translated 5 km away was aligned by DTW and scored as if it were the
+// real one. Now the DTW pre-pass refuses it naming the distance; under causal localisation (no
+// match, every row fails) the run warns naming it, in the log and run.json.
+TEST_F(AblationTest, ARouteFarFromTheTrajectoryIsRefusedUnderDtwAndWarnedAboutUnderCausal) {
+  writeRouteSequence(root_, straightRoute(-5.0, 60.0, {3000.0, 4000.0}));
+  auto dtw = run(load(routeExperiment("dtw")), "dtw");
+  ASSERT_FALSE(dtw.hasValue());
+  const std::string& m = dtw.status().message();
+  EXPECT_NE(m.find("route alignment (dtw), sequence 05: the route lies a median 49"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("more than 50 m"), std::string::npos) << m;
+  auto causal = run(load(routeExperiment("causal")), "causal");
+  ASSERT_TRUE(causal.hasValue()) << causal.status().message();
+  ASSERT_EQ(causal->route_warnings.size(), 1u);
+  EXPECT_NE(causal->route_warnings[0].find("sequence 05: the route lies a median 49"),
+            std::string::npos)
+      << causal->route_warnings[0];
+  std::ifstream json(root_ / "causal" / "run.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), {});
+  EXPECT_NE(text.find("the route lies a median 49"), std::string::npos) << text;
+}
+
+// A reversed route (DTW aligns it and the rows are scored) is warned about naming the cosine; the
+// real route is not.
+TEST_F(AblationTest, AReversedRouteIsWarnedAboutAndTheRealOneIsNot) {
+  writeRouteSequence(root_, straightRoute(60.0, -5.0, {0.0, 0.0}));
+  auto reversed = run(load(routeExperiment("dtw")), "reversed");
+  ASSERT_TRUE(reversed.hasValue()) << reversed.status().message();
+  ASSERT_EQ(reversed->route_warnings.size(), 1u);
+  EXPECT_NE(reversed->route_warnings[0].find(
+                "sequence 05: the route runs against the driving direction (mean cosine -1.00"),
+            std::string::npos)
+      << reversed->route_warnings[0];
+  fs::remove_all(root_ / "kitti");
+  writeRouteSequence(root_, straightRoute(-5.0, 60.0, {0.0, 0.0}));
+  auto real = run(load(routeExperiment("dtw")), "real");
+  ASSERT_TRUE(real.hasValue()) << real.status().message();
+  EXPECT_TRUE(real->route_warnings.empty()) << real->route_warnings[0];
+  EXPECT_EQ(real->rows, 12);
+}
+
 }  // namespace
 }  // namespace orfield::pipeline

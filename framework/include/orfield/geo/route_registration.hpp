@@ -14,6 +14,13 @@
 
 namespace orfield::geo {
 
+// Sanity thresholds (issue 16 item 8). A GPS track that stays within kMinTrackExtent_m of its
+// first sample while the poses move farther is stationary and refused; a registration whose
+// median cross-track residual exceeds kMaxMedianResidual_m is refused naming it (KITTI 08
+// registers with 1.22 m; GPS noise is 1-4 m).
+inline constexpr double kMinTrackExtent_m = 10.0;
+inline constexpr double kMaxMedianResidual_m = 10.0;
+
 struct RegistrationParams {
   double coarse_step_s = 1.0;  // time-offset search step, whole overlap
   double fine_step_s = 0.1;    // refinement step, +-2 coarse steps around the best
@@ -37,7 +44,8 @@ struct RegistrationResult {
 };
 
 // `poses` and `times_s` have one entry per frame; the track needs >= 10 samples with
-// increasing times, the route >= 2 points.
+// increasing times and must move (kMinTrackExtent_m), the route >= 2 points. A fit whose median
+// residual exceeds kMaxMedianResidual_m is an error naming the residual.
 ORFIELD_API core::Expected<RegistrationResult> registerRoute(
     const std::vector<io::GpsSample>& track, const std::vector<io::GpsSample>& route,
     const std::vector<core::Pose3>& poses, const std::vector<double>& times_s,

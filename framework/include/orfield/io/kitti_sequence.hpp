@@ -25,13 +25,23 @@ struct KittiCalib {
 // The KITTI odometry Tr (sequences 00-02 and 13-21 share it): what the simulator writes.
 ORFIELD_API KittiCalib kittiOdometryCalib();
 
+// Sanity bounds of the readers (issue 16 item 8). A pose translation or route coordinate beyond
+// 1e7 m (10 000 km: no drive leaves that far from its scan 0) is an error naming the file and
+// line; so is a guidance route vertex more than 1 km from the previous one (the file is sampled
+// every 0.5 m; OSM ways are densified before they are written).
+inline constexpr double kMaxPlausibleCoordinate_m = 1e7;
+inline constexpr double kMaxGuidanceSegment_m = 1000.0;
+
 ORFIELD_API core::Expected<KittiCalib> readCalib(const std::filesystem::path& file);
 // Camera-0 poses as 4x4 matrices (rows of 12 numbers, bottom row 0 0 0 1 implied). Each must be
 // a rigid transform: finite numbers and a rotation that is orthonormal with determinant +1 to
-// 1e-3; anything else is an error naming the file and line.
+// 1e-3, a translation within kMaxPlausibleCoordinate_m; anything else is an error naming the file
+// and line.
 ORFIELD_API core::Expected<std::vector<Eigen::Matrix4d>> readPoses(
     const std::filesystem::path& file);
 ORFIELD_API core::Expected<std::vector<double>> readTimes(const std::filesystem::path& file);
+// The route (x y [z] per line): finite, plausible coordinates, consecutive vertices at most
+// kMaxGuidanceSegment_m apart, at least 2 points.
 ORFIELD_API core::Expected<core::Path> readGuidance(const std::filesystem::path& file);
 
 // LiDAR poses in the LiDAR frame of scan 0, as SemanticKITTI: Tr^-1 * P0^-1 * Pi * Tr.

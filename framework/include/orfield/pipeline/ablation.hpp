@@ -45,6 +45,9 @@ struct AblationSummary {
   std::int64_t frames_read_failed = 0;  // frames the driver named and skipped in this invocation
   int dropped_partial_lines = 0;        // of a killed earlier run
   int unreadable_lines = 0;             // of metrics.jsonl at the end (0 unless damaged)
+  // Per sequence whose route lies far from its trajectory or runs against it (observe/
+  // route_fit.hpp): the warning, also logged and noted in run.json.
+  std::vector<std::string> route_warnings;
 };
 
 ORFIELD_API core::Expected<AblationSummary> runAblation(

@@ -14,7 +14,9 @@
 namespace orfield::pipeline {
 
 // Streams `fresh_driver` to its end. A sequence without a route or frames leaves the observer
-// unchanged (its causal localiser applies); a driver error stops with the error.
+// unchanged (its causal localiser applies); a driver error stops with the error. A route whose
+// median distance from the trajectory exceeds observe::kMaxMedianRouteDistance_m is an error
+// naming the distance (observe/route_fit.hpp).
 ORFIELD_API core::Status alignRouteByDtw(plugin::Driver& fresh_driver, observe::Observer* observer,
                                          spdlog::logger& logger);
 

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Chaos test (issue 16): an ablation killed with SIGKILL at random moments loses and duplicates
+# nothing. The demo ablation (configs/ablation/demo.yaml, 12 pairs) on its first 40 frames runs
+# once uninterrupted; a second run in another folder is killed (kill -9, by its own pid) three
+# times, each a random 0.5-3 s after its setup ended (config.yaml written), and resumed with the
+# same --out each time, then run to its end. metrics.jsonl of both must hold the same rows apart
+# from the `times` object, every (frame, pair) exactly once. Bounded: every run is under
+# `timeout`, the whole test under ctest's TIMEOUT. Usage: chaos_test.sh ORFIELD_BINARY
+set -uo pipefail
+cli=$1
+config=configs/ablation/demo.yaml
+frames=0:40
+tmp=$(mktemp -d)
+pid=
+cleanup() {
+  [ -n "$pid" ] && kill -9 "$pid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+command -v jq > /dev/null || fail "jq is needed (apt-get install jq)"
+
+ablate() {  # ablate OUT: one run to its end
+  local log="$tmp/log_$(basename "$1")" rc
+  timeout 300 "$cli" ablate "$config" --out "$1" --frames "$frames" --no-progress > "$log" 2>&1
+  rc=$?
+  [ "$rc" -eq 0 ] || { tail -5 "$log"; fail "ablate $1 exited $rc"; }
+}
+rows() { [ -f "$1/metrics.jsonl" ] && wc -l < "$1/metrics.jsonl" || echo 0; }
+
+ablate "$tmp/whole"
+expected=$(rows "$tmp/whole")
+[ "$expected" -eq 480 ] || fail "the uninterrupted run wrote $expected rows, not 40 frames x 12 pairs"
+
+killed_mid_run=0
+for round in 1 2 3; do
+  rm -f "$tmp/chaos/config.yaml"  # written again by this run once its setup is done
+  "$cli" ablate "$config" --out "$tmp/chaos" --frames "$frames" --no-progress \
+      > "$tmp/log_chaos_$round" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 600); do  # setup (plugins, the deep model) within 60 s
+    [ -f "$tmp/chaos/config.yaml" ] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  ms=$((500 + RANDOM % 2501))
+  sleep "$((ms / 1000)).$(printf '%03d' $((ms % 1000)))"
+  if kill -9 "$pid" 2>/dev/null; then
+    wait "$pid" 2>/dev/null
+    n=$(rows "$tmp/chaos")
+    echo "round $round: killed $ms ms after setup, $n of $expected rows in the folder"
+    [ "$n" -lt "$expected" ] && killed_mid_run=$((killed_mid_run + 1))
+  else
+    wait "$pid"; rc=$?
+    echo "round $round: the run ended (exit $rc) before the kill at $ms ms"
+    [ "$rc" -eq 0 ] || { tail -5 "$tmp/log_chaos_$round"; fail "round $round exited $rc"; }
+  fi
+  pid=
+done
+[ "$killed_mid_run" -gt 0 ] || fail "no kill hit a running ablation (more frames needed)"
+ablate "$tmp/chaos"
+grep -q "resumed: [1-9]" "$tmp/log_chaos" || { cat "$tmp/log_chaos"; fail "the last run resumed nothing"; }
+
+key='"\(.frame) \(.pair)"'
+dups=$(jq -r "$key" "$tmp/chaos/metrics.jsonl" | sort | uniq -d | head -3)
+[ -z "$dups" ] || fail "(frame, pair) written more than once: $dups"
+[ "$(rows "$tmp/chaos")" -eq "$expected" ] || fail "$(rows "$tmp/chaos") rows after the kills, expected $expected"
+jq -cS 'del(.times)' "$tmp/whole/metrics.jsonl" | sort > "$tmp/whole.rows"
+jq -cS 'del(.times)' "$tmp/chaos/metrics.jsonl" | sort > "$tmp/chaos.rows"
+if ! cmp -s "$tmp/whole.rows" "$tmp/chaos.rows"; then
+  diff "$tmp/whole.rows" "$tmp/chaos.rows" | head -4 | cut -c1-300
+  fail "rows differ from the uninterrupted run"
+fi
+echo "PASS: $killed_mid_run of 3 kills mid-run, $expected rows identical to the uninterrupted run apart from times"
