@@ -243,6 +243,29 @@ core::Status checkResidual(const Fit& best) {
   return core::failedPrecondition(buf);
 }
 
+// The route CSV in the pose frame, resampled. A route point more than kMaxRouteSegment_m from the
+// previous one is an error naming it: resampled at 0.5 m, one far-off vertex made a 725 MB file.
+core::Expected<core::Path> carryRoute(const std::vector<io::GpsSample>& route, const LocalEnu& enu,
+                                      const core::Pose2& t, double resample_m) {
+  core::Path raw;
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    const io::GpsSample& s = route[i];
+    ORFIELD_RETURN_IF_ERROR(checkLatLon(s.lat_deg, s.lon_deg, "route point"));
+    const Eigen::Vector2d p = t.transform(enu.toXY(s.lat_deg, s.lon_deg));
+    if (!raw.points.empty() && (p - raw.points.back()).norm() > kMaxRouteSegment_m) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "route point %zu (lat %.7f, lon %.7f) is %.1f m from the previous one, more "
+                    "than %.0f m: a far-off vertex?",
+                    i, s.lat_deg, s.lon_deg, (p - raw.points.back()).norm(), kMaxRouteSegment_m);
+      return core::invalidArgument(buf);
+    }
+    if (raw.points.empty() || (p - raw.points.back()).norm() > 1e-6) raw.points.push_back(p);
+  }
+  if (raw.points.size() < 2) return core::invalidArgument("route has fewer than 2 distinct points");
+  return core::resampleByArcLength(raw, resample_m);
+}
+
 }  // namespace
 
 core::Status RegistrationParams::validate() const {
@@ -358,14 +381,9 @@ core::Expected<RegistrationResult> registerRoute(const std::vector<io::GpsSample
   out.p90_residual_m = best.p90;
   out.matched = best.matched;
   out.time_matched_median_m = time_matched_median;
-  core::Path raw;
-  for (const auto& s : route) {
-    ORFIELD_RETURN_IF_ERROR(checkLatLon(s.lat_deg, s.lon_deg, "route point"));
-    const Eigen::Vector2d p = best.t.transform(enu->toXY(s.lat_deg, s.lon_deg));
-    if (raw.points.empty() || (p - raw.points.back()).norm() > 1e-6) raw.points.push_back(p);
-  }
-  if (raw.points.size() < 2) return core::invalidArgument("route has fewer than 2 distinct points");
-  out.route = core::resampleByArcLength(raw, params.resample_m);
+  auto carried = carryRoute(route, *enu, best.t, params.resample_m);
+  if (!carried) return carried.status();
+  out.route = std::move(carried.value());
   return out;
 }
 

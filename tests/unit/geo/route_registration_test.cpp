@@ -156,6 +156,30 @@ TEST(RouteRegistration, AResidualAboveTheThresholdIsRefusedNamingIt) {
   EXPECT_NE(m.find("more than 10 m"), std::string::npos) << m;
 }
 
+// One far-off vertex in the route CSV was resampled at 0.5 m into a 725 MB guidance file: now
+// an error naming the point and its distance.
+TEST(RouteRegistration, AFarRouteVertexIsRefusedNamingIt) {
+  std::vector<Pose3> poses;
+  std::vector<double> times;
+  straightDrive(&poses, &times);
+  auto enu = orfield::geo::LocalEnu::create(48.98, 8.39);
+  ASSERT_TRUE(enu);
+  std::vector<orfield::io::GpsSample> track;
+  for (int k = 0; k < 40; ++k) {
+    const Eigen::Vector3d lla = enu->reverse(5.0 * k, 0.0);
+    track.push_back({1.3e9 + k, lla.x(), lla.y(), 0.0});
+  }
+  ASSERT_TRUE(orfield::geo::registerRoute(track, track, poses, times));
+  std::vector<orfield::io::GpsSample> route(track.begin(), track.begin() + 10);
+  const Eigen::Vector3d far = enu->reverse(45.0, 300000.0);  // 300 km north
+  route[6] = {0.0, far.x(), far.y(), 0.0};
+  auto r = orfield::geo::registerRoute(track, route, poses, times);
+  ASSERT_FALSE(r);
+  const std::string& m = r.status().message();
+  EXPECT_NE(m.find("route point 6 (lat "), std::string::npos) << m;
+  EXPECT_NE(m.find("m from the previous one, more than 1000 m"), std::string::npos) << m;
+}
+
 TEST(RouteRegistrationRealData, Kitti08TrackRegistersWithMedianResidualUnder1_5m) {
   const std::filesystem::path data = ORFIELD_SHARED_DATA_DIR;
   const auto seq_dir = data / "kitti/sequences/08";

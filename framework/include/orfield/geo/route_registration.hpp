@@ -20,6 +20,8 @@ namespace orfield::geo {
 // registers with 1.22 m; GPS noise is 1-4 m).
 inline constexpr double kMinTrackExtent_m = 10.0;
 inline constexpr double kMaxMedianResidual_m = 10.0;
+// A route CSV point farther than this from the previous one is refused (HMI routes: 2 m steps).
+inline constexpr double kMaxRouteSegment_m = 1000.0;
 
 struct RegistrationParams {
   double coarse_step_s = 1.0;  // time-offset search step, whole overlap
