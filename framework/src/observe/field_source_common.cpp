@@ -31,10 +31,17 @@ const core::Grid<std::uint8_t>* FreeSpaceFieldParams::freeSpace(
 core::Expected<const core::Grid<std::uint8_t>*> FreeSpaceFieldParams::requireFreeSpace(
     const core::Observation& obs, const std::string& source) const {
   if (const auto* free = freeSpace(obs)) return free;
+  if (full()) {
+    return core::failedPrecondition(
+        source +
+        ": the observation has no full-observation free space (needs the driver's ground truth: "
+        "past and future scans, e.g. sim full_observation_scans or replay ground_truth)");
+  }
+  // free_space: labels on scans without semantic labels also ends here: name both ways out.
   return core::failedPrecondition(
-      source + ": the observation has no " +
-      (full() ? "full-observation free space (needs ground truth)" : "free space") +
-      " (set observation.free_space)");
+      source +
+      ": the observation has no free space: observation.free_space must be labels (needs scans "
+      "with semantic labels; a scan without them gives none) or geometric (any scan)");
 }
 
 void FreeSpaceFieldParams::postProcess(core::OrField* field) const {

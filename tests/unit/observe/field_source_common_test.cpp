@@ -47,9 +47,21 @@ TEST(FieldSourceCommon, PicksThePartialOrTheFullFreeSpace) {
   const auto missing = p.requireFreeSpace(obs, "gradient");
   ASSERT_FALSE(missing.hasValue());
   EXPECT_EQ(missing.status().code(), StatusCode::kFailedPrecondition);
-  EXPECT_EQ(missing.status().message(),
-            "gradient: the observation has no full-observation free space (needs ground truth) "
-            "(set observation.free_space)");
+  EXPECT_NE(missing.status().message().find(
+                "gradient: the observation has no full-observation free space (needs the "
+                "driver's ground truth"),
+            std::string::npos)
+      << missing.status().message();
+  p.observation = "partial";
+  auto no_free = scene();
+  no_free.free_space.reset();
+  const auto none = p.requireFreeSpace(no_free, "gradient");
+  ASSERT_FALSE(none.hasValue());
+  EXPECT_NE(none.status().message().find("labels (needs scans with semantic labels"),
+            std::string::npos)
+      << "a labels setting on unlabelled scans must point at geometric";
+  EXPECT_NE(none.status().message().find("or geometric (any scan)"), std::string::npos);
+  p.observation = "full";
   obs.full_free_space = obs.free_space;
   ASSERT_TRUE(p.requireFreeSpace(obs, "gradient").hasValue());
   EXPECT_EQ(*p.requireFreeSpace(obs, "gradient"), &*obs.full_free_space);
