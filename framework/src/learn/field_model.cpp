@@ -1,7 +1,6 @@
 #include "orfield/learn/field_model.hpp"
 
 #include <cmath>
-#include <map>
 #include <mutex>
 
 #include "model_input.hpp"
@@ -36,29 +35,15 @@ core::Expected<FieldModel> FieldModel::load(const std::filesystem::path& weights
   }
   auto impl = std::make_unique<Impl>();
   impl->card = *card;
+  const std::string described = "network (" + card->network.architecture + ", base " +
+                                std::to_string(card->network.base_channels) + ")";
   try {
     impl->net = net::OrFieldNet(card->network);
-    // LibTorch's load replaces each tensor whatever its shape: compare with the card's network.
-    std::map<std::string, std::vector<long>> expected;
-    for (const auto& p : impl->net->named_parameters()) {
-      expected[p.key()] = p.value().sizes().vec();
-    }
-    torch::load(impl->net, weights.string());
-    for (const auto& p : impl->net->named_parameters()) {
-      if (p.value().sizes().vec() != expected[p.key()]) {
-        return core::parseError("model weights " + weights.string() + " do not fit the card's " +
-                                "network (" + card->network.architecture + ", base " +
-                                std::to_string(card->network.base_channels) + "): parameter " +
-                                p.key() + " has another shape");
-      }
-    }
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
-    return core::parseError("model weights " + weights.string() +
-                            " cannot be read as the card's network (" + card->network.architecture +
-                            ", base " + std::to_string(card->network.base_channels) + "): " + what);
+    return core::parseError("model weights " + weights.string() + " cannot be read as the card's " +
+                            described + ": " + net::firstLine(e.what()));
   }
+  ORFIELD_RETURN_IF_ERROR(net::loadCheckedWeights(weights, *impl->net, described));
   impl->net->eval();
   return FieldModel(std::move(impl));
 }
@@ -73,15 +58,7 @@ core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<f
   const ModelCard& c = impl_->card;
   const std::size_t n = static_cast<std::size_t>(c.rows) * c.cols;
   const std::size_t channels = static_cast<std::size_t>(c.network.inputChannels());
-  if (input.size() != channels * n) {
-    return core::invalidArgument("input has " + std::to_string(input.size()) +
-                                 " values, the model "
-                                 "expects " +
-                                 std::to_string(channels) + " x " + std::to_string(c.rows) + " x " +
-                                 std::to_string(c.cols));
-  }
-  if (threads < 1 || threads > 64)
-    return core::invalidArgument("threads = " + std::to_string(threads) + " must be in [1, 64]");
+  ORFIELD_RETURN_IF_ERROR(checkForwardInput(c, input.size(), threads));
   std::lock_guard lock(impl_->mutex);
   try {
     torch::set_num_threads(threads);

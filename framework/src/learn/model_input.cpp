@@ -49,4 +49,16 @@ core::Expected<std::vector<float>> stackChannels(const core::Observation& obs,
   return in;
 }
 
+core::Status checkForwardInput(const ModelCard& c, std::size_t values, int threads) {
+  const std::size_t channels = static_cast<std::size_t>(c.network.inputChannels());
+  if (values != channels * static_cast<std::size_t>(c.rows) * c.cols) {
+    return core::invalidArgument("input has " + std::to_string(values) +
+                                 " values, the model expects " + std::to_string(channels) + " x " +
+                                 std::to_string(c.rows) + " x " + std::to_string(c.cols));
+  }
+  if (threads < 1 || threads > 64)
+    return core::invalidArgument("threads = " + std::to_string(threads) + " must be in [1, 64]");
+  return core::Status::ok();
+}
+
 }  // namespace orfield::learn

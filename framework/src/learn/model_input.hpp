@@ -8,6 +8,7 @@
 
 #include "orfield/core/expected.hpp"
 #include "orfield/core/observation.hpp"
+#include "orfield/learn/model_card.hpp"
 
 namespace orfield::learn {
 
@@ -15,5 +16,8 @@ namespace orfield::learn {
 // with its channel and cell.
 core::Expected<std::vector<float>> stackChannels(const core::Observation& obs,
                                                  const std::vector<int>& channels);
+
+// An input of `values` floats fits the card's [C, H, W], and `threads` is in [1, 64].
+core::Status checkForwardInput(const ModelCard& card, std::size_t values, int threads);
 
 }  // namespace orfield::learn

@@ -5,9 +5,13 @@
 
 #include <torch/torch.h>
 
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
+
+#include "orfield/core/status.hpp"
 
 #include "orfield/learn/network_spec.hpp"
 
@@ -30,5 +34,14 @@ struct Network {
 
 Network makeTrainable(const NetworkSpec& spec);
 std::shared_ptr<torch::nn::Module> makeNetwork(const NetworkSpec& spec);
+
+// Loads `weights` into `model` and checks every parameter kept the shape the model was built
+// with (LibTorch's load replaces each tensor whatever its shape). Errors name the file and
+// `described` ("the card's <described>"), and the parameter at fault.
+core::Status loadCheckedWeights(const std::filesystem::path& weights, torch::nn::Module& model,
+                                const std::string& described);
+
+// The first line of an exception's text (LibTorch's messages carry a stack trace after it).
+std::string firstLine(std::string what);
 
 }  // namespace orfield::learn::net

@@ -125,9 +125,8 @@ Status loadCheckpoint(const std::filesystem::path& file, torch::nn::Module& mode
     *samples = static_cast<long>(counters[1].item<double>());
     *wall_s = counters[2].item<double>();
   } catch (const std::exception& e) {
-    std::string what = e.what();
-    if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
-    return core::parseError("cannot resume from " + file.string() + ": " + what);
+    return core::parseError("cannot resume from " + file.string() + ": " +
+                            net::firstLine(e.what()));
   }
   return Status::ok();
 }

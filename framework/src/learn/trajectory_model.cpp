@@ -1,10 +1,10 @@
 #include "orfield/learn/trajectory_model.hpp"
 
 #include <cmath>
-#include <map>
 #include <mutex>
 
 #include "model_input.hpp"
+#include "networks.hpp"
 #include "trajectory_net.hpp"
 
 namespace orfield::learn {
@@ -21,37 +21,6 @@ TrajectoryModel& TrajectoryModel::operator=(TrajectoryModel&&) noexcept = defaul
 TrajectoryModel::~TrajectoryModel() = default;
 
 const ModelCard& TrajectoryModel::card() const { return impl_->card; }
-
-namespace {
-
-std::string firstLine(std::string what) {
-  if (const auto nl = what.find('\n'); nl != std::string::npos) what.resize(nl);
-  return what;
-}
-
-// LibTorch's load replaces each tensor whatever its shape: compare with the card's network.
-core::Status loadWeights(const std::filesystem::path& weights, net::TrajectoryNet& model) {
-  std::map<std::string, std::vector<long>> expected;
-  for (const auto& p : model->named_parameters()) expected[p.key()] = p.value().sizes().vec();
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(weights.string());
-    model->load(archive);
-  } catch (const std::exception& e) {
-    return core::parseError("model weights " + weights.string() +
-                            " cannot be read as the card's trajectory_cnn: " + firstLine(e.what()));
-  }
-  for (const auto& p : model->named_parameters()) {
-    if (p.value().sizes().vec() != expected[p.key()]) {
-      return core::parseError("model weights " + weights.string() +
-                              " do not fit the card's trajectory_cnn: parameter " + p.key() +
-                              " has another shape");
-    }
-  }
-  return core::Status::ok();
-}
-
-}  // namespace
 
 core::Expected<TrajectoryModel> TrajectoryModel::load(const std::filesystem::path& weights) {
   if (!std::filesystem::exists(weights)) {
@@ -70,9 +39,9 @@ core::Expected<TrajectoryModel> TrajectoryModel::load(const std::filesystem::pat
   try {
     impl->net = net::TrajectoryNet(card->network);
   } catch (const std::exception& e) {
-    return core::internalError("cannot build the card's network: " + firstLine(e.what()));
+    return core::internalError("cannot build the card's network: " + net::firstLine(e.what()));
   }
-  ORFIELD_RETURN_IF_ERROR(loadWeights(weights, impl->net));
+  ORFIELD_RETURN_IF_ERROR(net::loadCheckedWeights(weights, *impl->net, "trajectory_cnn"));
   impl->net->eval();
   return TrajectoryModel(std::move(impl));
 }
@@ -86,14 +55,7 @@ core::Expected<std::vector<float>> TrajectoryModel::predictWaypoints(
     const std::vector<float>& input, int threads) const {
   const ModelCard& c = impl_->card;
   const std::size_t channels = static_cast<std::size_t>(c.network.inputChannels());
-  const std::size_t n = static_cast<std::size_t>(c.rows) * c.cols;
-  if (input.size() != channels * n) {
-    return core::invalidArgument("input has " + std::to_string(input.size()) +
-                                 " values, the model expects " + std::to_string(channels) + " x " +
-                                 std::to_string(c.rows) + " x " + std::to_string(c.cols));
-  }
-  if (threads < 1 || threads > 64)
-    return core::invalidArgument("threads = " + std::to_string(threads) + " must be in [1, 64]");
+  ORFIELD_RETURN_IF_ERROR(checkForwardInput(c, input.size(), threads));
   std::lock_guard lock(impl_->mutex);
   try {
     torch::set_num_threads(threads);
@@ -109,7 +71,7 @@ core::Expected<std::vector<float>> TrajectoryModel::predictWaypoints(
     }
     return out;
   } catch (const std::exception& e) {
-    return core::internalError(std::string("network forward failed: ") + firstLine(e.what()));
+    return core::internalError(std::string("network forward failed: ") + net::firstLine(e.what()));
   }
 }
 
