@@ -4,7 +4,7 @@ project(orfield VERSION 0.1.0 DESCRIPTION "OSM-guided planning with learned orie
 
 # Plugin ABI: a plugin built against another major is refused; minor additions are compatible
 # (the host accepts plugins whose minor is <= its own).
-set(ORFIELD_ABI_MAJOR 3)
+set(ORFIELD_ABI_MAJOR 4)
 set(ORFIELD_ABI_MINOR 0)
 
 option(ORFIELD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI preset)" OFF)

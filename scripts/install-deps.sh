@@ -22,6 +22,14 @@ PACKAGES=(
   # the Slurm integration test (tests/integration/slurm_test.sh runs its own one-node cluster;
   # Debian may also enable the packages' system services, which need /etc/slurm/slurm.conf)
   slurm-wlm munge
+  # the ros1 driver plugin and its integration test (rosmaster from ros-core); the plugin is
+  # skipped with a message where these are absent
+  libroscpp-dev librosbag-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  libvisualization-msgs-dev libtf2-ros-dev libtf2-geometry-msgs-dev ros-core
+  # fuzzing (libFuzzer) and the sanitizer build: Debian's clang with its runtime
+  clang libclang-rt-14-dev
+  # the run report's headless-browser check (tests open report.html in Chromium)
+  chromium
 )
 
 missing=()

@@ -51,4 +51,10 @@ core::Status Driver::command(const core::Trajectory& /*planned*/) {
 
 std::int64_t Driver::frameCount() const { return -1; }
 
+core::Status Driver::seek(std::int64_t /*index*/) {
+  return {core::StatusCode::kUnimplemented, "this driver streams its frames and cannot seek"};
+}
+
+core::Status Driver::publish(const CycleReport& /*report*/) { return core::Status::ok(); }
+
 }  // namespace orfield::plugin
