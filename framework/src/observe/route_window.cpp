@@ -99,54 +99,7 @@ std::optional<std::size_t> CausalRouteLocaliser::update(const core::Path& route_
   return best_i;
 }
 
-std::vector<std::size_t> dtwAlign(const core::Path& trajectory, const core::Path& route) {
-  const std::size_t n = trajectory.size(), m = route.size();
-  std::vector<std::size_t> out;
-  if (n == 0 || m == 0) return out;
-  // Cumulative cost row by row; the step taken into every cell is kept for the back-trace, two
-  // bits a cell (a quarter of a byte per cell: 0 diagonal, 1 from above (i-1), 2 from left (j-1)).
-  std::vector<std::uint8_t> step((n * m + 3) / 4, 0);
-  auto stepAt = [&](std::size_t k) -> std::uint8_t { return (step[k / 4] >> (2 * (k % 4))) & 3u; };
-  std::vector<double> prev(m), cur(m);
-  const double inf = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < m; ++j) {
-      const double c = (trajectory.points[i] - route.points[j]).norm();
-      if (i == 0 && j == 0) {
-        cur[j] = c;
-        continue;
-      }
-      const double diag = (i > 0 && j > 0) ? prev[j - 1] : inf;
-      const double up = i > 0 ? prev[j] : inf;
-      const double left = j > 0 ? cur[j - 1] : inf;
-      std::uint8_t s = 0;
-      double b = diag;
-      if (up < b) b = up, s = 1;
-      if (left < b) b = left, s = 2;
-      cur[j] = c + b;
-      const std::size_t k = i * m + j;
-      step[k / 4] = static_cast<std::uint8_t>(step[k / 4] | (s << (2 * (k % 4))));
-    }
-    std::swap(prev, cur);
-  }
-  out.assign(n, 0);
-  std::vector<double> best(n, inf);
-  std::size_t i = n - 1, j = m - 1;
-  while (true) {
-    const double d = (trajectory.points[i] - route.points[j]).norm();
-    if (d < best[i]) best[i] = d, out[i] = j;
-    if (i == 0 && j == 0) break;
-    const std::uint8_t s = (i == 0) ? 2 : (j == 0) ? 1 : stepAt(i * m + j);
-    if (s == 0) {
-      --i, --j;
-    } else if (s == 1) {
-      --i;
-    } else {
-      --j;
-    }
-  }
-  return out;
-}
+// dtwAlign: dtw.cpp (memory-bounded).
 
 core::Expected<RouteWindow> extractRouteWindow(const core::Path& route_map, std::size_t matched,
                                                const core::Pose2& ego_in_map,

@@ -5,6 +5,7 @@
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/bev_raster.cpp
   ${CMAKE_CURRENT_LIST_DIR}/route_window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dtw.cpp
   ${CMAKE_CURRENT_LIST_DIR}/route_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/distance_transform.cpp
   ${CMAKE_CURRENT_LIST_DIR}/grid_dijkstra.cpp

@@ -3,6 +3,7 @@
 orfield_add_test(observe_test SOURCES
   bev_raster_test.cpp
   route_window_test.cpp
+  dtw_test.cpp
   route_fit_test.cpp
   curve_test.cpp
   distance_transform_test.cpp

@@ -1,0 +1,154 @@
+// Memory-bounded DTW (observe/dtw.hpp): the same path and result as the quadratic form for every
+// budget, and a 1 M-point route within an address-space limit that the quadratic form exceeds.
+#include "orfield/observe/dtw.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <limits>
+#include <random>
+
+#include "orfield/observe/route_window.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ORFIELD_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ORFIELD_TEST_ASAN 1
+#endif
+#endif
+
+namespace {
+
+using orfield::core::Path;
+using orfield::observe::dtwAlign;
+using orfield::observe::dtwAlignWithin;
+
+// The quadratic DTW (full cost matrix, one back-pointer per cell), as dtwAlign was before it was
+// bounded: the reference every budget must reproduce exactly.
+std::vector<std::size_t> quadraticDtw(const Path& a, const Path& b) {
+  const std::size_t n = a.size(), m = b.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(n, std::vector<double>(m, inf));
+  std::vector<std::vector<int>> step(n, std::vector<int>(m, 0));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < m; ++j) {
+      const double c = (a.points[i] - b.points[j]).norm();
+      if (i == 0 && j == 0) {
+        cost[i][j] = c;
+        continue;
+      }
+      const double diag = i > 0 && j > 0 ? cost[i - 1][j - 1] : inf;
+      const double up = i > 0 ? cost[i - 1][j] : inf;
+      const double left = j > 0 ? cost[i][j - 1] : inf;
+      int s = 0;
+      double best = diag;
+      if (up < best) best = up, s = 1;
+      if (left < best) best = left, s = 2;
+      cost[i][j] = c + best;
+      step[i][j] = s;
+    }
+  }
+  std::vector<std::size_t> out(n, 0);
+  std::vector<double> closest(n, inf);
+  std::size_t i = n - 1, j = m - 1;
+  while (true) {
+    const double d = (a.points[i] - b.points[j]).norm();
+    if (d < closest[i]) closest[i] = d, out[i] = j;
+    if (i == 0 && j == 0) break;
+    const int s = i == 0 ? 2 : j == 0 ? 1 : step[i][j];
+    if (s == 0)
+      --i, --j;
+    else if (s == 1)
+      --i;
+    else
+      --j;
+  }
+  return out;
+}
+
+Path randomWalk(std::mt19937& rng, int points, bool ties) {
+  std::normal_distribution<double> step(0.0, 1.0);
+  std::uniform_int_distribution<int> grid(0, 3);  // integer coordinates: many exact ties
+  Path p;
+  Eigen::Vector2d q(0, 0);
+  for (int k = 0; k < points; ++k) {
+    q += ties ? Eigen::Vector2d(grid(rng), grid(rng) - 1.5) : Eigen::Vector2d(step(rng), step(rng));
+    p.points.push_back(q);
+  }
+  return p;
+}
+
+TEST(Dtw, EveryBudgetGivesTheQuadraticFormsResultOnRandomInput) {
+  std::mt19937 rng(1616);
+  std::uniform_int_distribution<int> size(1, 80);
+  // 1 byte: every block is one row (the deepest split); 64 bytes and 1 kB: splits of a few
+  // levels; the default: no split at these sizes.
+  const std::size_t budgets[] = {1, 64, 1024, orfield::observe::kDtwStepBudgetBytes};
+  for (int trial = 0; trial < 300; ++trial) {
+    const bool ties = trial % 2 == 1;
+    const Path traj = randomWalk(rng, size(rng), ties), route = randomWalk(rng, size(rng), ties);
+    const auto expected = quadraticDtw(traj, route);
+    for (const std::size_t budget : budgets) {
+      ASSERT_EQ(dtwAlignWithin(traj, route, budget), expected)
+          << "trial " << trial << ": " << traj.size() << " x " << route.size() << ", budget "
+          << budget << " bytes";
+    }
+  }
+}
+
+TEST(Dtw, EmptyInputGivesAnEmptyAlignment) {
+  Path one;
+  one.points.push_back({0, 0});
+  EXPECT_TRUE(dtwAlignWithin(Path{}, one, 1).empty());
+  EXPECT_TRUE(dtwAlignWithin(one, Path{}, 1).empty());
+}
+
+// The process's address space now [bytes] (first field of /proc/self/statm, in pages).
+std::size_t addressSpaceBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  statm >> pages;
+  return pages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+// Issue 16: a 1 M-point route took 3.9 GB. 2000 poses against 1 M route points under an
+// address-space limit 256 MB above what the process holds: the quadratic form's step bits alone
+// (2 bits a cell: 500 MB) would not fit, the bounded form (64 MB of steps and a few 8 MB cost
+// rows) does, and aligns every pose with the route point beside it.
+TEST(Dtw, AMillionPointRouteAlignsWithinABoundedAddressSpace) {
+#ifdef ORFIELD_TEST_ASAN
+  GTEST_SKIP() << "address-space limits cannot be set under ASan (its shadow memory is "
+                  "terabytes of address space); the release build runs this check";
+#else
+  constexpr std::size_t kPoses = 2000, kRoutePoints = 1000000;
+  constexpr std::size_t kHeadroom = std::size_t{256} << 20;
+  static_assert(kPoses * kRoutePoints / 4 > kHeadroom, "the quadratic form must not fit");
+  Path traj, route;
+  for (std::size_t k = 0; k < kPoses; ++k) traj.points.push_back({double(k), 0.5});
+  const double spacing = double(kPoses) / kRoutePoints;  // 2 mm
+  for (std::size_t k = 0; k < kRoutePoints; ++k) route.points.push_back({k * spacing, 0.0});
+
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_AS, &old), 0);
+  rlimit limited = old;
+  limited.rlim_cur = addressSpaceBytes() + kHeadroom;
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &limited), 0);
+  std::vector<std::size_t> matched;
+  bool out_of_memory = false;
+  try {
+    matched = dtwAlign(traj, route);
+  } catch (const std::bad_alloc&) {
+    out_of_memory = true;
+  }
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &old), 0);
+  ASSERT_FALSE(out_of_memory) << "dtwAlign ran out of a 256 MB address-space headroom";
+  ASSERT_EQ(matched.size(), kPoses);
+  for (std::size_t k = 0; k < kPoses; ++k)
+    ASSERT_NEAR(route.points[matched[k]].x(), traj.points[k].x(), 1e-9) << "pose " << k;
+#endif
+}
+
+}  // namespace
