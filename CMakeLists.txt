@@ -31,6 +31,13 @@ set(ORFIELD_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${ORFIELD_PLUGIN_INSTALL_DI
 set(ORFIELD_IN_TREE ON)
 include(OrfieldPlugin)
 
+# The fuzz preset builds the libFuzzer targets in fuzz/ and nothing else (clang, no plugins).
+option(ORFIELD_FUZZ "Build only the libFuzzer targets in fuzz/ (fuzz preset)" OFF)
+if(ORFIELD_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 if(ORFIELD_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -12,7 +12,8 @@ BUILD  := build
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: all deps configure build test demo bench install format clean
+.PHONY: all deps configure build test demo bench install format clean asan-build asan-test \
+        fuzz-build fuzz fuzz-smoke
 
 all: build
 
@@ -42,3 +43,32 @@ format:
 
 clean:
 	@rm -rf $(BUILD)
+
+# Sanitizers (docs/reliability.md): the asan preset (gcc, ASan + UBSan, -fno-sanitize-recover) in
+# build-asan/, no benchmarks; the unit, conformance and integration suites run under it, except
+# the tests listed in ASAN_EXCLUDE (each with its reason in docs/reliability.md).
+ASAN_EXCLUDE ?= ^cli\.out_of_memory_is_a_message_and_exit_3_not_an_abort$$
+ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1 \
+            UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+asan-build: deps
+	@cmake --preset asan
+	@nice -n 19 cmake --build build-asan -j $(JOBS)
+
+asan-test: asan-build
+	@$(ASAN_ENV) ctest --test-dir build-asan --output-on-failure -j $(JOBS) -LE style -E '$(ASAN_EXCLUDE)'
+
+# Fuzzing (docs/reliability.md): one libFuzzer target per parser (fuzz/), built by the fuzz preset
+# (clang, ASan + UBSan) in build-fuzz/. `make fuzz` runs each for FUZZ_SECONDS; `make fuzz-smoke`
+# 30 s each (CI). Findings: build-fuzz/fuzz-artifacts/, logs: build-fuzz/fuzz-logs/.
+FUZZ_SECONDS ?= 600
+
+fuzz-build: deps
+	@cmake --preset fuzz
+	@nice -n 19 cmake --build build-fuzz -j $(JOBS)
+
+fuzz: fuzz-build
+	@bash fuzz/run.sh build-fuzz $(FUZZ_SECONDS)
+
+fuzz-smoke: fuzz-build
+	@bash fuzz/run.sh build-fuzz 30
