@@ -1,16 +1,19 @@
 // Driver conformance: every driver plugin of the build streams valid frames (finite poses with a
 // proper rotation, clouds that validate, increasing indices, non-decreasing stamps, a finite
 // route, a ground-truth future that starts at the ego), ends with kEndOfData and keeps saying so,
-// reports a frame count consistent with what it streamed, is deterministic, and answers bad calls
-// with a Status. Drivers with a required `root:` get a small SemanticKITTI-layout sequence written
-// by the simulator's recorder; frame-count keys (`frames`, `max_frames`) are set to 4.
+// reports a frame count consistent with what it streamed, is deterministic, answers bad calls
+// with a Status, and, where it seeks, delivers after seek(i) the i-th frame of a sequential read.
+// Drivers with a required `root:` get a small SemanticKITTI-layout sequence written by the
+// simulator's recorder; frame-count keys (`frames`, `max_frames`) are set to 4.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "conformance_util.hpp"
 #include "orfield/plugin/driver.hpp"
+#include "orfield/plugin/frame_access.hpp"
 #include "orfield/sim/recorder.hpp"
 
 namespace orfield::conformance {
@@ -46,6 +49,21 @@ const fs::path& datasetRoot() {
   return dataset.root;
 }
 
+// Drivers with a `bag:` parameter (ros1) get that sequence as a rosbag, written by the
+// orfield-bag converter built beside this test (the test itself links no ROS).
+fs::path datasetBag() {
+  static const fs::path bag = [] {
+    const fs::path out = datasetRoot() / "00.bag";
+    const fs::path tool = fs::read_symlink("/proc/self/exe").parent_path() / "orfield-bag";
+    const std::string cmd = "'" + tool.string() + "' write '" +
+                            (datasetRoot() / "sequences" / "00").string() + "' '" + out.string() +
+                            "' > /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return out;
+  }();
+  return bag;
+}
+
 class DriverConformance : public ::testing::TestWithParam<std::string> {
  protected:
   plugin::PluginContext context() {
@@ -54,6 +72,7 @@ class DriverConformance : public ::testing::TestWithParam<std::string> {
     for (const config::ParamSpec& p : i.schema->params) {
       if (p.name == "frames" || p.name == "max_frames") ctx.params[p.name] = kFrames;
       if (p.name == "root") ctx.params["root"] = datasetRoot().string();
+      if (p.name == "bag") ctx.params["bag"] = datasetBag().string();
     }
     return ctx;
   }
@@ -167,6 +186,55 @@ TEST_P(DriverConformance, BadCallsAnswerWithAStatus) {
               st.code() == core::StatusCode::kInvalidArgument ||
               st.code() == core::StatusCode::kFailedPrecondition)
       << st.toString();
+}
+
+bool sameFrame(const core::Frame& a, const core::Frame& b) {
+  if (a.sequence != b.sequence || a.index != b.index || a.stamp_s != b.stamp_s) return false;
+  if (!a.pose.isApprox(b.pose, 1e-12) || a.cloud.points.size() != b.cloud.points.size())
+    return false;
+  for (std::size_t i = 0; i < a.cloud.points.size(); ++i) {
+    const core::PointXYZI &p = a.cloud.points[i], &q = b.cloud.points[i];
+    if (p.x != q.x || p.y != q.y || p.z != q.z || p.intensity != q.intensity) return false;
+  }
+  if (a.cloud.labels != b.cloud.labels || a.ground_truth.has_value() != b.ground_truth.has_value())
+    return false;
+  if (!a.ground_truth) return true;
+  return a.ground_truth->future_ego.points == b.ground_truth->future_ego.points &&
+         a.ground_truth->full_observation.points.size() ==
+             b.ground_truth->full_observation.points.size();
+}
+
+// Drivers that seek (plugin/frame_access.hpp): seek(i) then next() is the i-th frame of a
+// sequential read, backwards and forwards; a pose-only read carries the same sequence, index,
+// stamp and pose; seek to the end gives kEndOfData and a negative position is an error.
+TEST_P(DriverConformance, SeekThenNextIsTheSequentialFrame) {
+  std::string why;
+  if (!runnable(&why)) GTEST_SKIP() << why;
+  auto driver = create(), reference = create();
+  ASSERT_TRUE(driver && reference);
+  if (driver->seek(0).code() == core::StatusCode::kUnimplemented)
+    GTEST_SKIP() << GetParam() << " does not seek";
+  core::Status last;
+  const std::vector<core::Frame> frames = stream(*reference, &last);
+  ASSERT_GE(frames.size(), 3u);
+  for (std::size_t i : {frames.size() - 1, std::size_t{1}, std::size_t{0}, frames.size() - 2}) {
+    SCOPED_TRACE("seek(" + std::to_string(i) + ")");
+    ASSERT_TRUE(driver->seek(static_cast<std::int64_t>(i)).isOk());
+    core::Frame f;
+    ASSERT_TRUE(driver->next(&f).isOk());
+    EXPECT_TRUE(sameFrame(f, frames[i])) << "frame " << f.index << " vs " << frames[i].index;
+    core::Frame pose_only;
+    plugin::requestPoseOnly(&pose_only);
+    ASSERT_TRUE(driver->seek(static_cast<std::int64_t>(i)).isOk());
+    ASSERT_TRUE(driver->next(&pose_only).isOk());
+    EXPECT_EQ(pose_only.index, frames[i].index);
+    EXPECT_EQ(pose_only.stamp_s, frames[i].stamp_s);
+    EXPECT_TRUE(pose_only.pose.isApprox(frames[i].pose, 1e-12));
+  }
+  ASSERT_TRUE(driver->seek(static_cast<std::int64_t>(frames.size())).isOk());
+  core::Frame end;
+  EXPECT_EQ(driver->next(&end).code(), core::StatusCode::kEndOfData);
+  EXPECT_EQ(driver->seek(-1).code(), core::StatusCode::kInvalidArgument);
 }
 
 std::vector<std::string> drivers() { return builtPluginTypes(plugin::PluginKind::kDriver); }

@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include "orfield/observe/scan_history.hpp"
+
 namespace orfield::observe {
 
 core::Status ObserverParams::validate() const {
@@ -197,7 +199,7 @@ void Observer::remember(std::shared_ptr<const core::Frame> frame) {
   }
   if (params_.past_scans > 0) {
     history_.push_back(std::move(frame));
-    while (static_cast<int>(history_.size()) > 4 * params_.past_scans + 4) history_.pop_front();
+    while (history_.size() > scanHistoryFrames(params_.past_scans)) history_.pop_front();
   }
 }
 
@@ -270,7 +272,7 @@ core::Expected<core::Observation> Observer::observe(std::shared_ptr<const core::
 
   if (params_.past_scans > 0) {
     history_.push_back(frame);
-    while (static_cast<int>(history_.size()) > 4 * params_.past_scans + 4) history_.pop_front();
+    while (history_.size() > scanHistoryFrames(params_.past_scans)) history_.pop_front();
   }
   return obs;
 }

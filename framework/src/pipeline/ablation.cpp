@@ -7,6 +7,7 @@
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/route_fit.hpp"
+#include "orfield/observe/scan_history.hpp"
 #include "orfield/pipeline/frame_stages.hpp"
 #include "orfield/pipeline/frame_stream.hpp"
 #include "orfield/pipeline/progress.hpp"
@@ -243,7 +244,9 @@ core::Status writeReadFailures(FrameStream& stream, ShardedFrames& mine,
 
 // The frame loop: streams the driver, skips frames of other shards and frames already in the
 // folder (they still enter the observer's history), evaluates the rest and appends their rows. A
-// frame the driver could not read gets read_failed rows and enters no history.
+// frame the driver could not read gets read_failed rows and enters no history. A driver that
+// seeks reads whole only the evaluated frames and their scan history; the skipped ones come
+// pose-only (FrameStream::planReads), which is all the history takes from them.
 core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup& setup,
                             const AblationOptions& options, plugin::Driver& driver,
                             observe::Observer& observer, ResultSink& sink, AblationSummary* summary,
@@ -253,6 +256,11 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
   RunViz viz(options.out_dir / "viz", setup.settings.viz_every, setup.settings.viz_max_frames);
   FrameEvaluator evaluator(experiment, setup, viz, *logger);
   FrameStream stream(driver, logger);
+  const ReadPlan plan{
+      options.frames, options.shard, observe::scanHistoryFrames(observer.params().past_scans),
+      [&sink](const std::string& seq, std::int64_t i) { return sink.done(seq, i); }};
+  auto seeking = stream.planReads(plan);
+  if (!seeking) return seeking.status();
   RouteFiles routes(options.out_dir);
   RouteCheck route_check(summary, *logger);
   PoseHistory past;
@@ -260,6 +268,7 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
   for (;;) {
     auto next = stream.next();
     summary->driver_errors = stream.errors();
+    summary->frames_read_whole = stream.wholeReads();
     ORFIELD_RETURN_IF_ERROR(writeReadFailures(stream, mine, evaluator, sink, summary));
     if (!next) return next.status();
     const std::shared_ptr<core::Frame> frame = next.value();
@@ -273,6 +282,10 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
       observer.remember(frame);
       past.push(ego);
       continue;
+    }
+    if (!stream.lastWasWhole()) {
+      return core::internalError("frame stream: frame " + std::to_string(frame->index) +
+                                 " to evaluate was read pose-only (its read plan disagrees)");
     }
     ORFIELD_RETURN_IF_ERROR(checkGroundTruth(experiment, setup, *frame));
     std::vector<ResultRecord> rows = evaluator.evaluate(observer, frame, past);

@@ -1,5 +1,9 @@
 #include "orfield/pipeline/frame_stream.hpp"
 
+#include <algorithm>
+
+#include "orfield/plugin/frame_access.hpp"
+
 #include "elapsed.hpp"
 
 namespace orfield::pipeline {
@@ -7,44 +11,169 @@ namespace {
 
 constexpr std::int64_t kUnnamed = -1;  // the index a driver leaves when it names no frame
 
+std::string positionText(std::size_t position) { return "position " + std::to_string(position); }
+
 }  // namespace
 
 bool FrameStream::isNewNamedFrame(const core::Frame& frame) const {
-  if (frame.index == kUnnamed) return false;
+  if (frame.index == kUnnamed || frame.index == plugin::kPoseOnlyRequest) return false;
   return !have_last_ || frame.sequence != last_sequence_ || frame.index != last_index_;
 }
 
+void FrameStream::noteDelivered(const core::Frame& frame) {
+  have_last_ = true;
+  last_sequence_ = frame.sequence;
+  last_index_ = frame.index;
+}
+
+FrameStream::Read FrameStream::readOnce(std::shared_ptr<core::Frame>* out, core::Status* status) {
+  auto frame = std::make_shared<core::Frame>();
+  frame->index = kUnnamed;
+  ++whole_reads_;
+  const core::Status st = driver_.next(frame.get());
+  if (st.code() == core::StatusCode::kEndOfData) return Read::kEnd;
+  if (st.isOk()) {
+    noteDelivered(*frame);
+    *out = std::move(frame);
+    return Read::kFrame;
+  }
+  ++errors_;
+  *status = st;
+  if (isNewNamedFrame(*frame)) {  // the driver skipped this frame: it costs only its rows
+    ++read_failures_;
+    logger_->error("driver: frame {} of sequence '{}' skipped: {}", frame->index, frame->sequence,
+                   st.toString());
+    pending_.push_back({frame->sequence, frame->index, st});
+    noteDelivered(*frame);
+    return Read::kSkipped;
+  }
+  logger_->error("driver: {}", st.toString());
+  return Read::kFailed;
+}
+
 core::Expected<std::shared_ptr<core::Frame>> FrameStream::next() {
+  return seeking_ ? nextSeeking() : nextSequential();
+}
+
+core::Expected<std::shared_ptr<core::Frame>> FrameStream::nextSequential() {
+  last_whole_ = true;
   for (int consecutive = 0;;) {
-    auto frame = std::make_shared<core::Frame>();
-    frame->index = kUnnamed;
+    std::shared_ptr<core::Frame> frame;
+    core::Status st;
     const auto t0 = Clock::now();
-    const core::Status st = driver_.next(frame.get());
+    const Read read = readOnce(&frame, &st);
     last_read_ms_ = msSince(t0);
-    if (st.code() == core::StatusCode::kEndOfData) return std::shared_ptr<core::Frame>();
-    if (st.isOk()) {
-      have_last_ = true;
-      last_sequence_ = frame->sequence;
-      last_index_ = frame->index;
-      return frame;
-    }
-    ++errors_;
-    if (isNewNamedFrame(*frame)) {  // the driver skipped this frame: it costs only its rows
-      ++read_failures_;
-      logger_->error("driver: frame {} of sequence '{}' skipped: {}", frame->index, frame->sequence,
-                     st.toString());
-      pending_.push_back({frame->sequence, frame->index, st});
-      have_last_ = true;
-      last_sequence_ = frame->sequence;
-      last_index_ = frame->index;
+    if (read == Read::kEnd) return std::shared_ptr<core::Frame>();
+    if (read == Read::kFrame) return frame;
+    if (read == Read::kSkipped) {
       consecutive = 0;
       continue;
     }
-    logger_->error("driver: {}", st.toString());
     if (++consecutive >= kMaxConsecutiveFailures) {
       return st.withContext("driver failed 10 frames in a row, stopping; last error");
     }
   }
+}
+
+// Pose-only frames come from the walk; a whole one is read at its position (seeking there when
+// the driver is elsewhere) with the sequential read's failure handling.
+core::Expected<std::shared_ptr<core::Frame>> FrameStream::nextSeeking() {
+  for (int consecutive = 0;;) {
+    if (position_ >= planned_.size()) return std::shared_ptr<core::Frame>();
+    const Planned& planned = planned_[position_];
+    if (!planned.whole) {
+      ++position_;
+      last_whole_ = false;
+      last_read_ms_ = 0.0;
+      noteDelivered(*planned.pose_only);
+      return planned.pose_only;
+    }
+    const auto t0 = Clock::now();
+    if (driver_at_ != position_) {
+      ORFIELD_RETURN_IF_ERROR(driver_.seek(static_cast<std::int64_t>(position_))
+                                  .withContext("driver seek(" + std::to_string(position_) + ")"));
+      driver_at_ = position_;
+    }
+    std::shared_ptr<core::Frame> frame;
+    core::Status st;
+    const Read read = readOnce(&frame, &st);
+    last_read_ms_ = msSince(t0);
+    last_whole_ = true;
+    if (read == Read::kEnd) {
+      return core::internalError("driver: seek(" + std::to_string(position_) +
+                                 ") then next() reports the end, but its pose-only walk had " +
+                                 std::to_string(planned_.size()) + " frames");
+    }
+    if (read == Read::kFailed) {
+      if (++consecutive >= kMaxConsecutiveFailures)
+        return st.withContext("driver failed 10 frames in a row, stopping; last error");
+      continue;
+    }
+    consecutive = 0;
+    ++position_;
+    ++driver_at_;
+    if (read == Read::kSkipped) continue;
+    const core::Frame& walked = *planned.pose_only;
+    if (frame->index != walked.index || frame->sequence != walked.sequence) {
+      return core::internalError(
+          "driver: the whole read at " + positionText(position_ - 1) + " delivered frame " +
+          std::to_string(frame->index) + " of sequence '" + frame->sequence +
+          "', its pose-only read frame " + std::to_string(walked.index) + " of '" +
+          walked.sequence + "' (seek and pose-only reads must agree)");
+    }
+    return frame;
+  }
+}
+
+core::Status FrameStream::walkPoses() {
+  planned_.clear();
+  for (;;) {
+    auto frame = std::make_shared<core::Frame>();
+    plugin::requestPoseOnly(frame.get());
+    ++pose_reads_;
+    const core::Status st = driver_.next(frame.get());
+    if (st.code() == core::StatusCode::kEndOfData) return core::Status::ok();
+    if (!st.isOk()) return st.withContext("pose-only read at " + positionText(planned_.size()));
+    frame->cloud = {};  // a driver that ignored the request: keep only what pose-only holds
+    frame->ground_truth.reset();
+    frame->drive.reset();
+    planned_.push_back({std::move(frame), false});
+  }
+}
+
+void FrameStream::markWhole(const ReadPlan& plan) {
+  ShardedFrames mine(plan.frames, plan.shard);
+  for (std::size_t k = 0; k < planned_.size(); ++k) {
+    const core::Frame& f = *planned_[k].pose_only;
+    if (!mine.take(f.index) || (plan.done && plan.done(f.sequence, f.index))) continue;
+    for (std::size_t j = k - std::min(k, plan.history); j <= k; ++j) planned_[j].whole = true;
+  }
+}
+
+core::Expected<bool> FrameStream::planReads(const ReadPlan& plan) {
+  const core::Status can = driver_.seek(0);
+  if (can.code() == core::StatusCode::kUnimplemented) {
+    logger_->debug("frame stream: the driver cannot seek ({}): reading sequentially",
+                   can.message());
+    return false;
+  }
+  ORFIELD_RETURN_IF_ERROR(can.withContext("driver seek(0)"));
+  const core::Status walked = walkPoses();
+  if (!walked.isOk()) {
+    logger_->warn("frame stream: {}; reading sequentially", walked.toString());
+    planned_.clear();
+    ORFIELD_RETURN_IF_ERROR(driver_.seek(0).withContext("driver seek(0)"));
+    return false;
+  }
+  markWhole(plan);
+  ORFIELD_RETURN_IF_ERROR(driver_.seek(0).withContext("driver seek(0)"));
+  seeking_ = true;
+  position_ = driver_at_ = 0;
+  const auto whole =
+      std::count_if(planned_.begin(), planned_.end(), [](const Planned& p) { return p.whole; });
+  logger_->info("frame stream: seeking, {} of {} frames read whole, the rest pose-only", whole,
+                planned_.size());
+  return true;
 }
 
 std::vector<FrameReadFailure> FrameStream::takeReadFailures() {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "orfield/observe/route_fit.hpp"
+#include "orfield/plugin/frame_access.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -20,6 +21,7 @@ core::Expected<StreamedTrajectory> streamTrajectory(plugin::Driver& driver) {
   StreamedTrajectory out;
   for (;;) {
     core::Frame frame;
+    plugin::requestPoseOnly(&frame);  // the poses alone, where the driver can (no scans)
     const core::Status st = driver.next(&frame);
     if (st.code() == core::StatusCode::kEndOfData) break;
     if (!st.isOk()) return st.withContext("route alignment pass");

@@ -1,10 +1,14 @@
 // replay: streams a sequence of the SemanticKITTI layout (real KITTI or `orfield simulate`
 // output) as frames; ground truth (the driven future, the aggregated full observation) is attached
 // for oracles and the evaluator. Works without scans, from poses and route alone (KITTI 08).
+// Seeks (plugin/frame_access.hpp): position p is frame start_frame + p * stride; nothing of a
+// frame depends on the frames read before it, and a pose-only read touches no file.
+#include <algorithm>
 #include <memory>
 #include <string>
 
 #include "orfield/io/kitti_sequence_reader.hpp"
+#include "orfield/plugin/frame_access.hpp"
 #include "orfield/plugin/register.hpp"
 
 namespace orfield_replay {
@@ -76,6 +80,7 @@ class ReplayDriver : public orfield::plugin::Driver {
     // Advance first: a frame that cannot be read costs only itself (the error names it in
     // `frame`, and the next call delivers the next frame).
     const std::size_t i = next_;
+    const bool pose_only = orfield::plugin::isPoseOnlyRequest(*frame);
     next_ += static_cast<std::size_t>(params_.stride);
     ++streamed_;
     frame->sequence = params_.sequence;
@@ -84,6 +89,8 @@ class ReplayDriver : public orfield::plugin::Driver {
     frame->pose = seq_->poses()[i];
     frame->route = route_;
     frame->cloud = {};
+    frame->ground_truth.reset();
+    if (pose_only) return Status::ok();
     if (seq_->hasScans() && i < scanCount()) {
       orfield::io::ScanReadStats stats;
       auto cloud = seq_->readScan(i, &stats);
@@ -100,13 +107,26 @@ class ReplayDriver : public orfield::plugin::Driver {
         }
       }
     }
-    frame->ground_truth.reset();
     if (params_.ground_truth) {
       orfield::core::GroundTruth gt;
       ORFIELD_RETURN_IF_ERROR(
           fillGroundTruth(i, &gt).withContext("replay frame " + std::to_string(i)));
       frame->ground_truth = std::move(gt);
     }
+    return Status::ok();
+  }
+
+  // Position p of the stream: frame start_frame + p * stride (the end when past it).
+  Status seek(std::int64_t position) override {
+    if (!seq_) return orfield::core::failedPrecondition("replay: seek() before configure()");
+    if (position < 0) {
+      return orfield::core::invalidArgument("replay: seek(" + std::to_string(position) +
+                                            "): the position must be >= 0");
+    }
+    const std::int64_t end = frameCount();
+    const std::int64_t p = std::min(position, end);
+    next_ = static_cast<std::size_t>(params_.start_frame + p * params_.stride);
+    streamed_ = static_cast<int>(p);
     return Status::ok();
   }
 

@@ -4,12 +4,16 @@
 // safety driver (`interventions:`) puts it back on the reference whenever it fails; every frame
 // then carries a DriveReport. `route: tour` drives a closed tour of the town from start k of n.
 // Poses and route are in the LiDAR frame of frame 0 (as replay), or the town's frame
-// (`map_frame: town`).
+// (`map_frame: town`). Open loop it seeks (plugin/frame_access.hpp): frame i is route pose i, its
+// scan and full-observation scans are seeded by their own index, and the OSM noise is drawn once
+// at configure, so nothing of a frame depends on the frames simulated before it.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "orfield/observe/observer.hpp"
+#include "orfield/plugin/frame_access.hpp"
 #include "orfield/plugin/register.hpp"
 #include "orfield/sim/closed_loop.hpp"
 #include "orfield/sim/sim_config.hpp"
@@ -91,6 +95,7 @@ class SimDriver : public orfield::plugin::Driver {
                                                 " frames, " + std::to_string(interventions_) +
                                                 " interventions)"};
     }
+    const bool pose_only = orfield::plugin::isPoseOnlyRequest(*frame);
     frame->drive.reset();
     if (drive_) {
       frame->drive = advanceClosedLoop();
@@ -98,8 +103,25 @@ class SimDriver : public orfield::plugin::Driver {
       if (frame_ > 0) ++progress_;
       state_ = route_.poses[progress_];
     }
-    fillFrame(frame);
+    fillPose(frame);
+    if (!pose_only) fillScans(frame);
     ++frame_;
+    return Status::ok();
+  }
+
+  // Open loop only: frame `position` is route pose `position` (closed loop, the car's state
+  // depends on every command before it: kUnimplemented, the runner reads sequentially).
+  Status seek(std::int64_t position) override {
+    if (!town_) return core::failedPrecondition("sim: seek() before configure()");
+    if (drive_) {
+      return {core::StatusCode::kUnimplemented,
+              "sim: closed loop cannot seek (the car's state depends on the commands before)"};
+    }
+    if (position < 0)
+      return core::invalidArgument("sim: seek(" + std::to_string(position) + "): must be >= 0");
+    const std::int64_t p = std::min<std::int64_t>(position, frameCount());
+    frame_ = static_cast<int>(p);
+    progress_ = p > 0 ? static_cast<std::size_t>(p - 1) : 0;  // next() advances it to p
     return Status::ok();
   }
 
@@ -123,7 +145,8 @@ class SimDriver : public orfield::plugin::Driver {
   std::int64_t frameCount() const override {
     if (!town_) return -1;
     if (drive_) return cfg_.frames;
-    return std::min<std::int64_t>(cfg_.frames, static_cast<std::int64_t>(route_.poses.size()) - 1);
+    // next() delivers route poses 0..size-1 (the last with an empty future).
+    return std::min<std::int64_t>(cfg_.frames, static_cast<std::int64_t>(route_.poses.size()));
   }
 
  private:
@@ -189,15 +212,22 @@ class SimDriver : public orfield::plugin::Driver {
     return report;
   }
 
-  void fillFrame(core::Frame* frame) {
+  // What a pose-only read delivers: sequence, index, stamp, pose and route.
+  void fillPose(core::Frame* frame) const {
     const core::Pose3 sensor = sim::sensorPose(*town_, state_, cfg_.lidar.mount_height_m);
     frame->sequence = cfg_.sequence;
     frame->index = frame_;
     frame->stamp_s = drive_ ? time_s_ : 0.1 * static_cast<double>(frame_);
     frame->pose = origin_.inverse() * sensor;
-    frame->cloud = lidar_->scan(sensor, static_cast<std::uint64_t>(frame_) + cfg_.seed * 100003u);
+    frame->cloud = {};
     frame->route = guidance_;
     frame->ground_truth.reset();
+  }
+
+  // The scan and the ground truth of the frame fillPose() filled.
+  void fillScans(core::Frame* frame) const {
+    const core::Pose3 sensor = sim::sensorPose(*town_, state_, cfg_.lidar.mount_height_m);
+    frame->cloud = lidar_->scan(sensor, static_cast<std::uint64_t>(frame_) + cfg_.seed * 100003u);
     if (params_.ground_truth) {
       core::GroundTruth gt;
       gt.future_ego = drive_ ? futureAlongReference() : futureAlongRoute();

@@ -8,3 +8,7 @@ orfield_add_test(drive_report_test SOURCES drive_report_test.cpp LINK opencv_cor
 target_include_directories(drive_report_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 orfield_add_test(drive_test SOURCES drive_test.cpp)
 orfield_add_test(slurm_jobs_test SOURCES slurm_jobs_test.cpp)
+orfield_add_test(frame_stream_seek_test SOURCES frame_stream_seek_test.cpp)
+orfield_add_test(shard_seek_test SOURCES shard_seek_test.cpp)
+orfield_add_test(serve_loop_test SOURCES serve_loop_test.cpp)
+orfield_add_test(run_report_test SOURCES run_report_test.cpp)

@@ -43,8 +43,11 @@ struct AblationSummary {
   std::int64_t non_finite_rows = 0;   // not failed, with a NaN or inf metric (kept, counted)
   std::int64_t driver_errors = 0;     // failed driver calls of this invocation (both kinds)
   std::int64_t frames_read_failed = 0;  // frames the driver named and skipped in this invocation
-  int dropped_partial_lines = 0;        // of a killed earlier run
-  int unreadable_lines = 0;             // of metrics.jsonl at the end (0 unless damaged)
+  // Driver reads of whole frames in this invocation: with a driver that seeks, this shard's
+  // frames and the scan history before each; else every frame streamed (FrameStream::planReads).
+  std::int64_t frames_read_whole = 0;
+  int dropped_partial_lines = 0;  // of a killed earlier run
+  int unreadable_lines = 0;       // of metrics.jsonl at the end (0 unless damaged)
   // Per sequence whose route lies far from its trajectory or runs against it (observe/
   // route_fit.hpp): the warning, also logged and noted in run.json.
   std::vector<std::string> route_warnings;

@@ -1,5 +1,6 @@
 // The paper's evaluation alignment of the route (observation.route_alignment: dtw) needs the
-// whole trajectory before the first frame is observed: this pre-pass streams a fresh driver once,
+// whole trajectory before the first frame is observed: this pre-pass streams a fresh driver once
+// (pose-only reads where the driver honours them: plugin/frame_access.hpp),
 // aligns the ego trajectory (map frame) with the OSM route by DTW, and hands the observer the
 // matched route index of every frame index.
 #pragma once

@@ -66,6 +66,12 @@ class GuardedDriver final : public Driver {
   core::Status command(const core::Trajectory& t) override {
     return guardCall(kType, "command", [&] { return impl_.command(t); });
   }
+  core::Status seek(std::int64_t index) override {
+    return guardCall(kType, "seek", [&] { return impl_.seek(index); });
+  }
+  core::Status publish(const CycleReport& report) override {
+    return guardCall(kType, "publish", [&] { return impl_.publish(report); });
+  }
   std::int64_t frameCount() const override {
     try {
       return impl_.frameCount();
