@@ -1,6 +1,6 @@
 # framework/src/pipeline: run folders, the dry run and the ablation runner (with its result
-# files, summaries and pictures), and the records and report of `orfield drive` (drive_report.cpp
-# draws with OpenCV, found and linked by eval/sources.cmake).
+# files, summaries and pictures), the records and report of `orfield drive` (drive_report.cpp
+# draws with OpenCV, found and linked by eval/sources.cmake), and the online loop of `orfield serve`.
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/run_folder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dry_run.cpp
@@ -28,6 +28,10 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/drive_record.cpp
   ${CMAKE_CURRENT_LIST_DIR}/drive_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/provenance.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/serve_worker.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/serve_record.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/serve_loop.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/serve.cpp
 )
 
 # run.json records the git revision of the source tree (provenance.cpp), read at configure time.

@@ -1,0 +1,164 @@
+// runServe: the experiment's setup for one method (RunSetup, its PluginSet), the driver, the
+// cycle compute (Observer, computeFields, planOn: the stages of `ablate` and `drive`), the
+// ServeLoop and the run folder's record.
+#include "orfield/pipeline/serve.hpp"
+
+#include <any>
+#include <fstream>
+
+#include "orfield/io/atomic_file.hpp"
+#include "orfield/observe/observer.hpp"
+#include "orfield/pipeline/folder_lock.hpp"
+#include "orfield/pipeline/frame_stages.hpp"
+#include "orfield/pipeline/run_setup.hpp"
+#include "orfield/pipeline/summary.hpp"
+
+namespace fs = std::filesystem;
+
+namespace orfield::pipeline {
+namespace {
+
+// The served method's compute of one frame. Runs on the serve worker only, one frame at a
+// time, so the observer's history and the planner's state need no lock.
+class MethodCompute {
+ public:
+  MethodCompute(const RunSetup& setup, std::uint64_t seed, std::shared_ptr<spdlog::logger> logger)
+      : setup_(setup), observer_(setup.observation), seed_(seed), logger_(std::move(logger)) {}
+
+  CycleOutput operator()(const std::shared_ptr<const core::Frame>& frame) {
+    const auto& [field_id, planner_id] = setup_.pairs.front();
+    CycleOutput out;
+    auto obs = observer_.observe(frame);
+    if (!obs) {
+      out.status = obs.status().withContext("observation");
+      return out;
+    }
+    out.observation = std::move(obs.value());
+    const std::vector<std::string> ids =
+        field_id == "none" ? std::vector<std::string>{} : std::vector<std::string>{field_id};
+    FrameFields fields = computeFields(setup_.plugins, ids, *out.observation,
+                                       "frame " + std::to_string(frame->index), *logger_);
+    const FieldResult* fr = fieldOf(fields, field_id);
+    if (fr && !fr->status.isOk()) {
+      out.status = fr->status.withContext("field " + field_id);
+      return out;
+    }
+    PlanOutcome plan = planOn(*setup_.plugins.planner(planner_id), *out.observation,
+                              fr ? &fr->field : nullptr, setup_.settings.time_budget_ms,
+                              seed_ + static_cast<std::uint64_t>(frame->index), &state_);
+    if (fr) out.field = std::move(fields.at(field_id).field);
+    if (!plan.status.isOk()) {
+      out.status = plan.status.withContext("planner " + planner_id);
+    } else if (plan.result.path.size() < 2) {
+      out.status = core::internalError("planner " + planner_id + ": a path of " +
+                                       std::to_string(plan.result.path.size()) + " points");
+    }
+    out.path = std::move(plan.result.path);
+    return out;
+  }
+
+ private:
+  const RunSetup& setup_;
+  observe::Observer observer_;
+  std::uint64_t seed_;
+  std::shared_ptr<spdlog::logger> logger_;
+  std::any state_;  // the planner's PlanRequest::state across frames
+};
+
+core::Expected<RunSetup> serveSetup(const config::Experiment& experiment, plugin::PluginHost& host,
+                                    const ServeOptions& options,
+                                    const std::shared_ptr<spdlog::logger>& logger) {
+  if (!experiment.driver)
+    return core::failedPrecondition(experiment.file.string() +
+                                    ": no driver: section (serve needs the driver that delivers "
+                                    "the scans and takes the paths)");
+  // Online: the route is localised from the past only. The simulator's car starts at its route's
+  // start (a closed tour passes its start again later).
+  const bool sim = experiment.driver->type == "sim";
+  auto setup = RunSetup::create(experiment, host,
+                                options.method.empty() ? std::vector<std::string>{}
+                                                       : std::vector<std::string>{options.method},
+                                logger, [sim](observe::ObserverParams* p) {
+                                  p->route_alignment = observe::RouteAlignment::kCausal;
+                                  p->route.first_match_at_start = sim;
+                                  return core::Status::ok();
+                                });
+  if (!setup) return setup.status();
+  if (setup->pairs.size() != 1) {
+    std::string names;
+    for (std::size_t i = 0; i < setup->pairs.size(); ++i)
+      names += (i ? ", " : "") + setup->methodName(i);
+    return core::invalidArgument(
+        experiment.file.string() + ": serve runs one method; " +
+        (options.method.empty() ? "the config has " : "--method " + options.method + " keeps ") +
+        std::to_string(setup->pairs.size()) + " (" + names +
+        "): name one with --method FIELD/PLANNER");
+  }
+  return setup;
+}
+
+core::Status writeRunFiles(const config::Experiment& experiment, const RunSetup& setup,
+                           const ServeOptions& options) {
+  const fs::path& dir = options.out_dir;
+  std::error_code ec;
+  if (fs::exists(dir / "serve.jsonl", ec))
+    return core::failedPrecondition(dir.string() +
+                                    " holds the serve.jsonl of an earlier serve; use a new --out "
+                                    "folder");
+  ORFIELD_RETURN_IF_ERROR(
+      io::writeFileAtomic(dir / "config.yaml", config::effectiveConfigText(experiment)));
+  RunInfo info;
+  info.name = experiment.name;
+  info.metrics_enabled = false;
+  info.pairs = setup.pairs;
+  info.notes.push_back(
+      "orfield serve: one record per cycle in serve.jsonl, the figures in "
+      "serve_summary.json (deadline " +
+      std::to_string(static_cast<int>(options.loop.deadline_ms)) + " ms)");
+  return writeRunInfo(dir, info);
+}
+
+}  // namespace
+
+core::Status ServeOptions::validate() const {
+  if (out_dir.empty()) return core::invalidArgument("serve: no run folder (--out)");
+  return loop.validate().withContext("serve");
+}
+
+core::Expected<ServeSummary> runServe(const config::Experiment& experiment,
+                                      plugin::PluginHost& host, const ServeOptions& options,
+                                      const std::shared_ptr<spdlog::logger>& logger) {
+  ORFIELD_RETURN_IF_ERROR(options.validate());
+  auto setup = serveSetup(experiment, host, options, logger);
+  if (!setup) return setup.status();
+  auto lock = FolderLock::acquire(options.out_dir);
+  if (!lock) return lock.status();
+  ORFIELD_RETURN_IF_ERROR(writeRunFiles(experiment, setup.value(), options));
+  auto driver = PluginSet::createDriver(experiment, host, logger);
+  if (!driver) return driver.status();
+  std::ofstream jsonl(options.out_dir / "serve.jsonl");
+  if (!jsonl) return core::ioError(options.out_dir.string() + ": cannot write serve.jsonl");
+  bool write_failed = false;
+  auto sink = [&](const ServeCycleRecord& r) {
+    jsonl << toJsonLine(r) << "\n" << std::flush;
+    if (!jsonl && !write_failed) logger->error("serve: writing serve.jsonl failed");
+    write_failed = write_failed || !jsonl;
+  };
+  const std::string method = setup->methodName(0);
+  logger->info("serve: {} on the {} driver, deadline {} ms, record {}", method,
+               experiment.driver->type, options.loop.deadline_ms,
+               (options.out_dir / "serve.jsonl").string());
+  ServeSummary summary;
+  {
+    MethodCompute compute(setup.value(), experiment.seed, logger);
+    ServeLoop loop(*driver.value(), std::ref(compute), options.loop, method, sink, logger);
+    summary = loop.run();
+    // Written before the loop waits for a planner that may still run (a stalled cycle).
+    ORFIELD_RETURN_IF_ERROR(
+        io::writeFileAtomic(options.out_dir / "serve_summary.json", toJson(summary)));
+  }
+  if (write_failed) return core::ioError(options.out_dir.string() + ": writing serve.jsonl failed");
+  return summary;
+}
+
+}  // namespace orfield::pipeline
