@@ -238,11 +238,16 @@ void drawTitle(observe::RgbImage* image, const std::string& text) {
 }
 
 void drawScaleBar(observe::RgbImage* image, const MapView& view) {
-  cv::Mat m = wrap(image);
   const double visible_m = view.cols / view.scale;
-  const double len_m = niceLength(0.25 * visible_m);
+  const int max_len_px = static_cast<int>(std::lround(0.25 * visible_m * view.scale));
+  drawScaleBarAt(image, view, 16, view.rows - 16, std::max(1, max_len_px));
+}
+
+void drawScaleBarAt(observe::RgbImage* image, const MapView& view, int x, int y, int max_len_px) {
+  if (!(view.scale > 0.0) || !std::isfinite(view.scale) || max_len_px < 1) return;
+  cv::Mat m = wrap(image);
+  const double len_m = niceLength(max_len_px / view.scale);
   const int len_px = std::max(1, static_cast<int>(std::lround(len_m * view.scale)));
-  const int x = 16, y = view.rows - 16;
   cv::rectangle(m, cv::Rect(x - 6, y - 28, len_px + 12 + 60, 36), kWhite, cv::FILLED);
   cv::line(m, {x, y}, {x + len_px, y}, kBlack, 2, cv::LINE_AA);
   cv::line(m, {x, y - 6}, {x, y + 4}, kBlack, 2, cv::LINE_AA);

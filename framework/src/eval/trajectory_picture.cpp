@@ -1,16 +1,13 @@
-// Draws with the map canvas (eval/map_canvas.hpp); PNG encoding via observe::writePng.
+// Draws with the map canvas (eval/map_canvas.hpp) and composes the key strip
+// (eval/panel_picture.hpp); PNG encoding via observe::writePng.
 #include "orfield/eval/trajectory_picture.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <string>
-#include <utility>
 
-#include "orfield/eval/map_canvas.hpp"
-#include "orfield/observe/picture.hpp"
+#include "orfield/eval/panel_picture.hpp"
 
 namespace orfield::eval {
 
@@ -18,25 +15,13 @@ namespace {
 
 using Eigen::Vector2d;
 
-// Method colours (RGB, the image buffer is RGB): the "tab10" palette without its grey.
-constexpr std::array<std::array<int, 3>, 9> kPalette = {{{31, 119, 180},
-                                                         {255, 127, 14},
-                                                         {44, 160, 44},
-                                                         {214, 39, 40},
-                                                         {148, 103, 189},
-                                                         {140, 86, 75},
-                                                         {227, 119, 194},
-                                                         {188, 189, 34},
-                                                         {23, 190, 207}}};
-
 const observe::Rgb kBlack = {0, 0, 0};
 const observe::Rgb kRouteGrey = {150, 150, 150};
 const observe::Rgb kWhite = {255, 255, 255};
 
-observe::Rgb methodColour(std::size_t i) {
-  const auto& c = kPalette[i % kPalette.size()];
-  return {static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]),
-          static_cast<std::uint8_t>(c[2])};
+bool hasFinite(const core::Path& p) {
+  return std::any_of(p.points.begin(), p.points.end(),
+                     [](const Vector2d& q) { return q.allFinite(); });
 }
 
 }  // namespace
@@ -53,6 +38,19 @@ core::Status TrajectoryPictureOptions::validate() const {
   return core::Status::ok();
 }
 
+MapView trajectoryFrame(const core::Path& ground_truth_map,
+                        const TrajectoryPictureOptions& options) {
+  Vector2d lo = Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Vector2d hi = -lo;
+  for (const Vector2d& q : ground_truth_map.points) {
+    if (!q.allFinite()) continue;
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  if (!lo.allFinite()) lo = hi = Vector2d::Zero();
+  return fitMapView(lo, hi, options.width_px, options.margin_m);
+}
+
 core::Status writeTrajectoryPicture(const std::filesystem::path& png,
                                     const core::Path& ground_truth_map, const core::Path& route_map,
                                     const std::vector<TrajectoryLayer>& methods,
@@ -61,45 +59,26 @@ core::Status writeTrajectoryPicture(const std::filesystem::path& png,
   if (core::Status s = options.validate(); !s.isOk()) {
     return core::invalidArgument(where + s.message());
   }
-  const auto has_finite = [](const core::Path& p) {
-    return std::any_of(p.points.begin(), p.points.end(),
-                       [](const Vector2d& q) { return q.allFinite(); });
-  };
-  if (!has_finite(ground_truth_map)) {
+  if (!hasFinite(ground_truth_map)) {
     return core::invalidArgument(where + "the ground-truth trajectory has no finite point");
   }
-
-  // Extent of every finite point.
-  Vector2d lo = Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Vector2d hi = -lo;
-  const auto extend = [&](const core::Path& p) {
-    for (const Vector2d& q : p.points) {
-      if (!q.allFinite()) continue;
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-  };
-  extend(ground_truth_map);
-  extend(route_map);
-  for (const TrajectoryLayer& layer : methods) extend(layer.path_map);
-  const MapView view = fitMapView(lo, hi, options.width_px, options.margin_m);
+  const MapView view = trajectoryFrame(ground_truth_map, options);
   observe::RgbImage image = blankPicture(view, kWhite);
-
   drawMapPath(&image, view, route_map, kRouteGrey, 2, LineStyle::kDashed);
-  drawMapPath(&image, view, ground_truth_map, kBlack, 2);
-  for (std::size_t i = 0; i < methods.size(); ++i) {
-    drawMapPath(&image, view, methods[i].path_map, methodColour(i), 2);
-  }
+  drawMapPath(&image, view, ground_truth_map, kBlack, 3);
+  for (const TrajectoryLayer& layer : methods)
+    drawMapPath(&image, view, layer.path_map, layer.colour, 2);
 
-  std::vector<LegendEntry> legend = {{"ground truth", kBlack, LineStyle::kSolid},
-                                     {"OSM route", kRouteGrey, LineStyle::kDashed}};
-  for (std::size_t i = 0; i < methods.size(); ++i) {
-    legend.push_back({methods[i].name, methodColour(i), LineStyle::kSolid});
+  PanelText text;
+  text.title = options.title.empty() ? "fused trajectories" : options.title;
+  text.legend = {{"ground truth (driven)", kBlack, LineStyle::kSolid},
+                 {"OSM route", kRouteGrey, LineStyle::kDashed}};
+  for (const TrajectoryLayer& layer : methods) {
+    text.legend.push_back({layer.name, layer.colour, LineStyle::kSolid});
   }
-  drawLegend(&image, legend);
-  drawScaleBar(&image, view);
-
-  return observe::writePng(png, image);
+  text.key = DirectionKey::kMapAxes;
+  text.axes_note = options.axes_note;
+  return observe::writePng(png, composePanel(image, view, text));
 }
 
 }  // namespace orfield::eval

@@ -40,32 +40,74 @@ RgbImage maskPicture(const core::Grid<std::uint8_t>& mask, Rgb on, Rgb off) {
   return img;
 }
 
-RgbImage fieldPicture(const core::OrField& field, int arrow_step) {
+Rgb directionColour(const Eigen::Vector2f& v) {
+  if (!v.allFinite()) return {0, 0, 0};
+  const float a = std::atan2(v.y(), v.x());  // 0 = forward, counter-clockwise
+  const float turns = (a < 0 ? a + 2.f * static_cast<float>(M_PI) : a) /
+                      (2.f * static_cast<float>(M_PI));  // [0, 1]
+  // HSV with full saturation: hue in sixths, value = strength.
+  const float h6 = std::min(turns, 0.99999f) * 6.f;
+  const int sector = static_cast<int>(h6);
+  const float f = h6 - static_cast<float>(sector);
+  const float value = std::clamp(v.norm(), 0.f, 1.f);
+  const float up = f, down = 1.f - f;
+  float r = 1.f, g = up, b = 0.f;
+  switch (sector) {
+    case 1:
+      r = down, g = 1.f, b = 0.f;
+      break;
+    case 2:
+      r = 0.f, g = 1.f, b = up;
+      break;
+    case 3:
+      r = 0.f, g = down, b = 1.f;
+      break;
+    case 4:
+      r = up, g = 0.f, b = 1.f;
+      break;
+    case 5:
+      r = 1.f, g = 0.f, b = down;
+      break;
+    default:
+      break;
+  }
+  return {toByte(r * value), toByte(g * value), toByte(b * value)};
+}
+
+RgbImage upscale(const RgbImage& image, int factor) {
+  if (factor <= 1 || image.rows <= 0 || image.cols <= 0) return image;
+  RgbImage out{image.rows * factor, image.cols * factor, {}};
+  out.rgb.resize(static_cast<std::size_t>(out.rows) * out.cols * 3);
+  cv::Mat src(image.rows, image.cols, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
+  cv::Mat dst = wrap(&out);
+  cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_NEAREST);
+  return out;
+}
+
+RgbImage fieldPicture(const core::OrField& field, int arrow_step, int scale) {
   const core::GridGeometry& g = field.geometry();
-  RgbImage img{g.rows, g.cols, std::vector<std::uint8_t>(g.cellCount() * 3)};
-  cv::Mat hsv(g.rows, g.cols, CV_8UC3);
+  RgbImage cells{g.rows, g.cols, std::vector<std::uint8_t>(g.cellCount() * 3)};
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
-      const Eigen::Vector2f v = field.at({r, c});
-      const float a = std::atan2(v.y(), v.x());  // 0 = forward, counter-clockwise
-      const float hue =
-          (a < 0 ? a + 2.f * static_cast<float>(M_PI) : a) / (2.f * static_cast<float>(M_PI));
-      hsv.at<cv::Vec3b>(r, c) = {static_cast<std::uint8_t>(std::min(179.f, hue * 180.f)), 255,
-                                 toByte(v.norm())};
+      const Rgb colour = directionColour(field.at({r, c}));
+      std::copy(colour.begin(), colour.end(),
+                cells.rgb.begin() + 3 * (static_cast<std::ptrdiff_t>(r) * g.cols + c));
     }
   }
+  const int s = std::clamp(scale, 1, 8);
+  RgbImage img = upscale(cells, s);
   cv::Mat rgb = wrap(&img);
-  cv::cvtColor(hsv, rgb, cv::COLOR_HSV2RGB);
   if (arrow_step > 0) {
     for (int r = arrow_step / 2; r < g.rows; r += arrow_step) {
       for (int c = arrow_step / 2; c < g.cols; c += arrow_step) {
         const Eigen::Vector2f v = field.at({r, c});
-        if (v.norm() < 0.05f) continue;
+        if (!v.allFinite() || v.norm() < 0.05f) continue;
         // Body (x forward, y left) -> image (col right, row down): d_col = -y, d_row = -x.
-        const float len = 0.8f * static_cast<float>(arrow_step) * v.norm();
-        const cv::Point tip(static_cast<int>(std::lround(c - v.y() * len)),
-                            static_cast<int>(std::lround(r - v.x() * len)));
-        cv::arrowedLine(rgb, {c, r}, tip, cv::Scalar(0, 0, 0), 1, cv::LINE_AA, 0, 0.3);
+        const float len = 0.8f * static_cast<float>(arrow_step * s) * std::min(v.norm(), 1.f);
+        const cv::Point from(c * s + s / 2, r * s + s / 2);
+        const cv::Point tip(static_cast<int>(std::lround(from.x - v.y() * len)),
+                            static_cast<int>(std::lround(from.y - v.x() * len)));
+        cv::arrowedLine(rgb, from, tip, cv::Scalar(0, 0, 0), 1, cv::LINE_AA, 0, 0.3);
       }
     }
   }

@@ -10,8 +10,11 @@
 
 #include "orfield/config/experiment.hpp"
 #include "orfield/eval/fusion.hpp"
+#include "orfield/eval/panel_picture.hpp"
 #include "orfield/eval/trajectory_picture.hpp"
+#include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/picture.hpp"
+#include "orfield/observe/picture_palette.hpp"
 #include "orfield/plan/plan_picture.hpp"
 
 namespace fs = std::filesystem;
@@ -19,9 +22,39 @@ namespace fs = std::filesystem;
 namespace orfield::pipeline {
 namespace {
 
-const observe::Rgb kPalette[] = {{230, 25, 75},   {60, 180, 75},  {0, 130, 200},  {245, 130, 48},
-                                 {145, 30, 180},  {70, 240, 240}, {240, 50, 230}, {210, 245, 60},
-                                 {250, 190, 212}, {0, 128, 128},  {170, 110, 40}, {128, 0, 0}};
+constexpr int kPanelScale = 2;  // panel pixels per grid cell
+const observe::Rgb kBlack = {0, 0, 0};
+const observe::Rgb kWhite = {255, 255, 255};
+const observe::Rgb kCurveGrey = {200, 200, 200};
+const observe::Rgb kFreeGreen = {70, 120, 70};
+
+// Overlays of the field and plan panels: free-space edge (black cells), OSM route window (dashed
+// white on black), ground truth (black on white), in that order.
+void drawContext(eval::GridCanvas* canvas, const core::Observation& obs, const core::Path& truth,
+                 std::vector<eval::LegendEntry>* legend) {
+  if (obs.free_space) {
+    eval::drawMaskEdge(canvas, *obs.free_space, kBlack);
+    legend->push_back({"free-space edge", kBlack, eval::LineStyle::kCross});
+  }
+  eval::drawEgoPathOutlined(canvas, obs.route_window, kWhite, kBlack, 2, true);
+  legend->push_back({"OSM route window", kWhite, eval::LineStyle::kOutlined});
+  if (truth.size() >= 2) {
+    eval::drawEgoPathOutlined(canvas, truth, kBlack, kWhite, 3);
+    legend->push_back({"ground truth", kBlack, eval::LineStyle::kSolid});
+  }
+}
+
+std::string fmtMetres(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g m", m);
+  return buf;
+}
+
+std::string titleOf(const std::string& sequence, std::int64_t frame, const std::string& what,
+                    const std::string& category) {
+  return "seq " + sequence + " | frame " + std::to_string(frame) + " | " + what +
+         (category.empty() ? "" : " | " + category);
+}
 
 std::string frameTag(const std::string& sequence, std::int64_t frame) {
   char buf[32];
@@ -54,9 +87,50 @@ core::Path readRoute(const fs::path& file) {
   return route;
 }
 
+// Every method's path over the BEV (free space tinted green), with paths.md listing the colours.
+core::Status drawPathsPanel(const fs::path& dir, const std::string& tag,
+                            const core::Observation& obs, const core::Path& truth,
+                            const std::vector<ResultRecord>& rows) {
+  observe::RgbImage bev = observe::bevPicture(obs.bev);
+  if (obs.free_space) {
+    for (std::size_t k = 0; k < obs.free_space->size(); ++k) {
+      if (obs.free_space->data()[k])
+        bev.rgb[3 * k + 1] = std::max<std::uint8_t>(bev.rgb[3 * k + 1], 70);
+    }
+  }
+  eval::GridCanvas canvas =
+      eval::gridCanvas(observe::upscale(bev, kPanelScale), obs.geometry, kPanelScale);
+  eval::PanelText text;
+  if (obs.free_space)
+    text.legend.push_back({"free space (green)", {0, 110, 0}, eval::LineStyle::kSolid});
+  eval::drawEgoPath(&canvas, obs.route_window, kCurveGrey, 2, eval::LineStyle::kDashed);
+  text.legend.push_back({"OSM route window", kCurveGrey, eval::LineStyle::kDashed});
+  eval::drawEgoPathOutlined(&canvas, truth, kWhite, kBlack, 3);
+  text.legend.push_back({"ground truth", kWhite, eval::LineStyle::kOutlined});
+  std::ostringstream md;
+  md << "# " << tag
+     << "_paths.png\n\nWhite: ground truth; grey dashes: OSM route window; green tint: free "
+        "space.\n\n| method | colour (RGB) |\n|---|---|\n";
+  for (const ResultRecord& row : rows) {
+    const observe::Rgb c = methodColour(static_cast<std::size_t>(row.pair));
+    const std::string method = config::Experiment::methodName(row.field, row.planner);
+    eval::drawEgoPath(&canvas, row.path, c, 2);
+    text.legend.push_back({method, c, eval::LineStyle::kSolid});
+    md << "| " << method << " | " << int(c[0]) << ", " << int(c[1]) << ", " << int(c[2]) << " |\n";
+  }
+  const std::string category = rows.empty() ? std::string() : rows.front().category;
+  const std::string sequence = rows.empty() ? std::string() : rows.front().sequence;
+  const std::int64_t frame = rows.empty() ? 0 : rows.front().frame;
+  text.title = titleOf(sequence, frame, "every method's path over the BEV", category);
+  text.key = eval::DirectionKey::kForward;
+  ORFIELD_RETURN_IF_ERROR(observe::writePng(dir / (tag + "_paths.png"),
+                                            eval::composePanel(canvas.image, canvas.view, text)));
+  return io::writeFileAtomic(dir / (tag + "_paths.md"), md.str());
+}
+
 }  // namespace
 
-observe::Rgb methodColour(std::size_t index) { return kPalette[index % std::size(kPalette)]; }
+observe::Rgb methodColour(std::size_t index) { return observe::paletteColour(index); }
 
 std::string fileSafe(const std::string& name) {
   std::string out;
@@ -92,14 +166,46 @@ void RunViz::note(const core::Status& status) {
   spdlog::warn("viz: {} (further picture errors are not reported)", status.toString());
 }
 
-void RunViz::drawPlan(const std::string& sequence, std::int64_t frame, const ResultRecord& row,
-                      const core::OrField* field, const plugin::PlanResult& result,
-                      const core::Observation& observation) {
-  const core::OrField zero = core::OrField::uniform(observation.geometry, {0.f, 0.f});
-  const fs::path png =
-      dir_ / (frameTag(sequence, frame) + "_plan_" +
-              fileSafe(config::Experiment::methodName(row.field, row.planner)) + ".png");
-  note(plan::writePlanPicture(png, field ? *field : zero, result));
+void RunViz::drawPlan(const std::string& /*sequence*/, std::int64_t /*frame*/,
+                      const ResultRecord& row, const core::OrField* field,
+                      const plugin::PlanResult& result, const core::Observation& /*observation*/) {
+  pending_.push_back({row, field, result});
+}
+
+void RunViz::drawPlanPanel(const std::string& tag, const core::Observation& obs,
+                           const core::Path& truth, const ResultRecord& row,
+                           const core::OrField* field, const plugin::PlanResult& result) {
+  const std::string method = config::Experiment::methodName(row.field, row.planner);
+  const fs::path png = dir_ / (tag + "_plan_" + fileSafe(method) + ".png");
+  const core::OrField zero = core::OrField::uniform(obs.geometry, {0.f, 0.f});
+  plan::PlanPictureOptions options;
+  options.scale = kPanelScale;
+  options.path_colour = methodColour(static_cast<std::size_t>(row.pair));
+  eval::PanelText text;
+  observe::RgbImage free;
+  if (!field && obs.free_space) {  // no field: the free space the planner searches
+    free = observe::upscale(observe::maskPicture(*obs.free_space, kFreeGreen, {35, 35, 35}),
+                            kPanelScale);
+    options.background = &free;
+    text.legend.push_back({"free space", kFreeGreen, eval::LineStyle::kSolid});
+  }
+  auto picture = plan::planPicture(field ? *field : zero, result, {}, options);
+  if (!picture) return note(picture.status().withContext(png.string()));
+  eval::GridCanvas canvas = eval::gridCanvas(std::move(picture.value()), obs.geometry, kPanelScale);
+  drawContext(&canvas, obs, truth, &text.legend);
+  // The plan again on top, so the context lines never hide it.
+  eval::drawEgoPathOutlined(&canvas, result.path, options.path_colour, kBlack, 4);
+  text.legend.push_back({method + " plan", options.path_colour, eval::LineStyle::kOutlined});
+  if (!result.debug.tree.empty())
+    text.legend.push_back({"tree", kWhite, eval::LineStyle::kOutlined});
+  if (!result.debug.candidates.empty()) {
+    text.legend.push_back({"candidates", kCurveGrey, eval::LineStyle::kOutlined});
+  }
+  text.legend.push_back({"ego, forward", {255, 255, 0}, eval::LineStyle::kOutlined});
+  text.title =
+      titleOf(row.sequence, row.frame, method + (field ? "" : " (no field)"), row.category);
+  text.key = field ? eval::DirectionKey::kFieldDirection : eval::DirectionKey::kForward;
+  note(observe::writePng(png, eval::composePanel(canvas.image, canvas.view, text)));
 }
 
 void RunViz::drawFrameImpl(const std::string& sequence, std::int64_t frame,
@@ -107,34 +213,23 @@ void RunViz::drawFrameImpl(const std::string& sequence, std::int64_t frame,
                            const std::map<std::string, const core::OrField*>& fields,
                            const std::vector<ResultRecord>& rows) {
   const std::string tag = frameTag(sequence, frame);
+  const std::string category = rows.empty() ? std::string() : rows.front().category;
   for (const auto& [id, field] : fields) {
-    observe::RgbImage img = observe::fieldPicture(*field, 20);
-    observe::drawPath(&img, obs.geometry, obs.route_window, {128, 128, 128}, 1);
-    observe::drawPath(&img, obs.geometry, obs.curve, {255, 255, 255}, 1);
-    observe::drawPath(&img, obs.geometry, truth, {0, 0, 0}, 2);
-    note(observe::writePng(dir_ / (tag + "_field_" + fileSafe(id) + ".png"), img));
+    eval::GridCanvas canvas =
+        eval::gridCanvas(observe::fieldPicture(*field, 20, kPanelScale), obs.geometry, kPanelScale);
+    eval::PanelText text;
+    eval::drawEgoPath(&canvas, obs.curve, kCurveGrey, 1);
+    text.legend.push_back({"route curve", kCurveGrey, eval::LineStyle::kOutlined});
+    drawContext(&canvas, obs, truth, &text.legend);
+    text.legend.push_back({"field arrows", kBlack, eval::LineStyle::kSolid});
+    text.title = titleOf(sequence, frame, "field " + id, category);
+    text.key = eval::DirectionKey::kFieldDirection;
+    note(observe::writePng(dir_ / (tag + "_field_" + fileSafe(id) + ".png"),
+                           eval::composePanel(canvas.image, canvas.view, text)));
   }
-  observe::RgbImage img = observe::bevPicture(obs.bev);
-  if (obs.free_space) {
-    for (std::size_t k = 0; k < obs.free_space->size(); ++k) {
-      if (obs.free_space->data()[k])
-        img.rgb[3 * k + 1] = std::max<std::uint8_t>(img.rgb[3 * k + 1], 70);
-    }
-  }
-  observe::drawPath(&img, obs.geometry, obs.route_window, {128, 128, 128}, 1);
-  observe::drawPath(&img, obs.geometry, truth, {255, 255, 255}, 3);
-  std::ostringstream legend;
-  legend << "# " << tag
-         << "_paths.png\n\nWhite: ground truth; grey: OSM route window; green "
-            "tint: free space.\n\n| method | colour (RGB) |\n|---|---|\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const observe::Rgb c = methodColour(i);
-    observe::drawPath(&img, obs.geometry, rows[i].path, c, 2);
-    legend << "| " << config::Experiment::methodName(rows[i].field, rows[i].planner) << " | "
-           << int(c[0]) << ", " << int(c[1]) << ", " << int(c[2]) << " |\n";
-  }
-  note(observe::writePng(dir_ / (tag + "_paths.png"), img));
-  std::ofstream(dir_ / (tag + "_paths.md")) << legend.str();
+  for (const PendingPlan& p : pending_) drawPlanPanel(tag, obs, truth, p.row, p.field, p.result);
+  pending_.clear();
+  note(drawPathsPanel(dir_, tag, obs, truth, rows));
 }
 
 core::Expected<std::string> writeSequencePictures(const fs::path& dir,
@@ -178,12 +273,19 @@ core::Expected<std::string> writeSequencePictures(const fs::path& dir,
       std::snprintf(err, sizeof err, "%.2f", n ? sum / n : 0.0);
       md << "| " << sequence << " | " << method << " | " << n << " | " << (n ? err : "-")
          << " | viz/fused_" << fileSafe(sequence) << ".png |\n";
-      layers.push_back({method, std::move(fused.waypoints_map)});
+      layers.push_back(
+          {method, std::move(fused.waypoints_map), methodColour(static_cast<std::size_t>(pair))});
     }
     const core::Path route = readRoute(dir / ("route_" + sequence + ".csv"));
     if (truth[sequence].size() >= 2) {
-      ORFIELD_RETURN_IF_ERROR(eval::writeTrajectoryPicture(
-          dir / "viz" / ("fused_" + fileSafe(sequence) + ".png"), truth[sequence], route, layers));
+      eval::TrajectoryPictureOptions options;
+      options.title = "seq " + sequence + " | fused trajectories (waypoint " +
+                      fmtMetres(params->lookahead_m) + " ahead, last " +
+                      std::to_string(params->window_steps) + " plans) | " +
+                      std::to_string(truth[sequence].size()) + " frames";
+      ORFIELD_RETURN_IF_ERROR(
+          eval::writeTrajectoryPicture(dir / "viz" / ("fused_" + fileSafe(sequence) + ".png"),
+                                       truth[sequence], route, layers, options));
     }
   }
   return md.str();

@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "orfield/config/experiment.hpp"
+#include "orfield/eval/category.hpp"
 #include "orfield/io/atomic_file.hpp"
+#include "orfield/pipeline/run_report.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -302,6 +304,23 @@ void metricTables(std::ostringstream& md, std::ostringstream& tex,
   }
 }
 
+// Every manoeuvre category in the table's order (eval/category.hpp), then any other key the rows
+// carry ("unknown": no route window), then "all".
+std::vector<std::string> categoryKeys(const Table& t) {
+  std::vector<std::string> keys;
+  for (eval::Category c :
+       {eval::Category::kKeepStraight, eval::Category::kTurnLeft, eval::Category::kTurnRight,
+        eval::Category::kUTurnLeft, eval::Category::kUTurnRight}) {
+    keys.emplace_back(eval::categoryName(c));
+  }
+  for (const std::string& k : rowKeys(t)) {
+    if (k != "all" && std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  }
+  keys.push_back("all");
+  return keys;
+}
+
+// Every category has a row, with 0 frames and "-" where the run has none of it.
 void categoryTable(std::ostringstream& md, const std::vector<ResultRecord>& records,
                    const RunInfo& info, const RowCounts& counts) {
   const eval::MetricDefinition d = info.definition;
@@ -314,14 +333,24 @@ void categoryTable(std::ostringstream& md, const std::vector<ResultRecord>& reco
   md << "\n|---|---|";
   for (std::size_t p = 0; p < info.pairs.size(); ++p) md << "---|";
   md << "\n";
-  for (const std::string& key : rowKeys(ade)) {
-    md << "| " << key << " | "
-       << (key == "all" ? counts.frames.size() : counts.category_frames.at(key).size()) << " |";
-    const int best = bestOf(ade.at(key), true);
+  const std::map<int, Mean> none;
+  const auto rowOf = [&](const Table& t, const std::string& key) -> const std::map<int, Mean>& {
+    auto it = t.find(key);
+    return it == t.end() ? none : it->second;
+  };
+  for (const std::string& key : categoryKeys(ade)) {
+    std::size_t frames = counts.frames.size();
+    if (key != "all") {
+      auto it = counts.category_frames.find(key);
+      frames = it == counts.category_frames.end() ? 0 : it->second.size();
+    }
+    md << "| " << key << " | " << frames << " |";
+    const int best = bestOf(rowOf(ade, key), true);
     for (std::size_t p = 0; p < info.pairs.size(); ++p) {
       auto get = [&](const Table& t) {
-        auto it = t.at(key).find(int(p));
-        return it == t.at(key).end() ? std::string("-") : fmt(it->second.value());
+        const auto& row = rowOf(t, key);
+        auto it = row.find(int(p));
+        return it == row.end() ? std::string("-") : fmt(it->second.value());
       };
       const std::string cell = get(ade) + " / " + get(fde) + " / " + get(hit);
       md << " " << (int(p) == best ? "**" + cell + "**" : cell) << " |";
@@ -447,11 +476,14 @@ core::Status writeSummaries(const std::filesystem::path& dir,
   tex << "\\bottomrule\n\\end{tabular}\n";
   md << extra_markdown;
   if (!extra_markdown.empty()) md << "\n";
-  md << "Pictures: `viz/` (per-frame field and plan panels, `fused_<sequence>.png`).\n";
+  md << "Pictures: `viz/` (per-frame field and plan panels, `fused_<sequence>.png`); all of it on "
+        "one page: `report.html`.\n";
 
   ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "summary.md", md.str()));
   ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "summary.tex", tex.str()));
-  return io::writeFileAtomic(dir / "timing.md", timingReport(records, info, counts.frames.size()));
+  ORFIELD_RETURN_IF_ERROR(
+      io::writeFileAtomic(dir / "timing.md", timingReport(records, info, counts.frames.size())));
+  return writeRunReport(dir);  // report.html: the tables above and every picture of viz/
 }
 
 }  // namespace orfield::pipeline

@@ -1,15 +1,12 @@
-// The only OpenCV user of the plan area (drawing and PNG encoding).
+// The only OpenCV user of the plan area (drawing on the RGB buffer; scalars are RGB).
 #include "orfield/plan/plan_picture.hpp"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <string>
 #include <vector>
-
-#include "orfield/io/atomic_file.hpp"
 
 namespace orfield::plan {
 namespace {
@@ -28,35 +25,47 @@ void drawPath(cv::Mat& img, const core::GridGeometry& g, const core::Path& path,
   }
 }
 
+// The field colours blended with mid grey: same hue, less contrast under the lines.
+void mute(observe::RgbImage* img, double weight) {
+  for (std::uint8_t& v : img->rgb) {
+    v = static_cast<std::uint8_t>(std::lround(weight * v + (1.0 - weight) * 128.0));
+  }
+}
+
 }  // namespace
 
 core::Status PlanPictureOptions::validate() const {
   if (scale < 1 || scale > 8) {
     return core::invalidArgument("picture scale = " + std::to_string(scale) + " must be in [1, 8]");
   }
+  if (!(field_weight > 0.0 && field_weight <= 1.0)) {
+    return core::invalidArgument("picture field_weight = " + std::to_string(field_weight) +
+                                 " must be in (0, 1]");
+  }
   return core::Status::ok();
 }
 
-core::Status writePlanPicture(const std::filesystem::path& png, const core::OrField& field,
-                              const plugin::PlanResult& result, const core::Pose2& start,
-                              const PlanPictureOptions& options) {
+core::Expected<observe::RgbImage> planPicture(const core::OrField& field,
+                                              const plugin::PlanResult& result,
+                                              const core::Pose2& start,
+                                              const PlanPictureOptions& options) {
   ORFIELD_RETURN_IF_ERROR(options.validate());
-  if (field.empty())
-    return core::invalidArgument("picture " + png.string() + ": the field is empty");
+  if (field.empty()) return core::invalidArgument("the field is empty");
   const core::GridGeometry& g = field.geometry();
-  cv::Mat hsv(g.rows, g.cols, CV_8UC3);
-  for (int r = 0; r < g.rows; ++r) {
-    for (int c = 0; c < g.cols; ++c) {
-      const Eigen::Vector2f v = field.at({r, c});
-      const float m = std::isfinite(v.x()) && std::isfinite(v.y()) ? std::min(v.norm(), 1.f) : 0.f;
-      const double a = m > 0.f ? std::atan2(v.y(), v.x()) : 0.0;  // yaw, 0 = forward
-      const int hue = static_cast<int>(std::lround((a + M_PI) / (2 * M_PI) * 179.0));
-      hsv.at<cv::Vec3b>(r, c) = {static_cast<uchar>(hue), 160, static_cast<uchar>(40 + 120 * m)};
+  observe::RgbImage picture;
+  if (options.background != nullptr) {
+    if (options.background->rows != g.rows * options.scale ||
+        options.background->cols != g.cols * options.scale) {
+      return core::invalidArgument("the background is " + std::to_string(options.background->rows) +
+                                   " x " + std::to_string(options.background->cols) +
+                                   " px, not the grid times the scale");
     }
+    picture = *options.background;
+  } else {
+    picture = observe::fieldPicture(field, 0, options.scale);
+    mute(&picture, options.field_weight);
   }
-  cv::Mat img;
-  cv::cvtColor(hsv, img, cv::COLOR_HSV2BGR);
-  cv::resize(img, img, cv::Size(), options.scale, options.scale, cv::INTER_NEAREST);
+  cv::Mat img(picture.rows, picture.cols, CV_8UC3, picture.rgb.data());
   const int s = options.scale;
   if (options.draw_candidates) {
     for (std::size_t i = 0; i < result.debug.candidates.size(); i += 4) {
@@ -66,16 +75,25 @@ core::Status writePlanPicture(const std::filesystem::path& png, const core::OrFi
   if (options.draw_tree) {
     for (const core::Path& edge : result.debug.tree) drawPath(img, g, edge, s, {255, 255, 255}, 1);
   }
-  drawPath(img, g, result.path, s, {0, 0, 255}, 3);
+  const observe::Rgb c = options.path_colour;
+  drawPath(img, g, result.path, s, {0, 0, 0}, 6);
+  drawPath(img, g, result.path, s, {double(c[0]), double(c[1]), double(c[2])}, 4);
   const cv::Point p0 = toPixel(g, start.translation(), s);
   const Eigen::Vector2d tip = start.translation() + 2.0 * start.heading();
-  cv::arrowedLine(img, p0, toPixel(g, tip, s), {0, 255, 255}, 2, cv::LINE_AA, 0, 0.3);
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", img, bytes)) {
-    return core::ioError("picture " + png.string() + ": PNG encoding failed");
+  cv::arrowedLine(img, p0, toPixel(g, tip, s), {0, 0, 0}, 4, cv::LINE_AA, 0, 0.3);
+  cv::arrowedLine(img, p0, toPixel(g, tip, s), {255, 255, 0}, 2, cv::LINE_AA, 0, 0.3);
+  return picture;
+}
+
+core::Status writePlanPicture(const std::filesystem::path& png, const core::OrField& field,
+                              const plugin::PlanResult& result, const core::Pose2& start,
+                              const PlanPictureOptions& options) {
+  auto picture = planPicture(field, result, start, options);
+  if (!picture) {
+    return core::Status(picture.status().code(),
+                        "picture " + png.string() + ": " + picture.status().message());
   }
-  return io::writeFileAtomic(
-      png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  return observe::writePng(png, picture.value());
 }
 
 }  // namespace orfield::plan

@@ -68,5 +68,10 @@ ORFIELD_API void drawLegend(observe::RgbImage* image, const std::vector<LegendEn
 ORFIELD_API void drawTitle(observe::RgbImage* image, const std::string& text);
 // A bar of a round length (1, 2 or 5 x 10^k m, about a quarter of the width) at the bottom left.
 ORFIELD_API void drawScaleBar(observe::RgbImage* image, const MapView& view);
+// A bar of the largest round length not longer than `max_len_px` at the view's scale, its left
+// end at (x_px, y_px), the length written above it (white box behind; nothing when the view has
+// no scale).
+ORFIELD_API void drawScaleBarAt(observe::RgbImage* image, const MapView& view, int x_px, int y_px,
+                                int max_len_px);
 
 }  // namespace orfield::eval

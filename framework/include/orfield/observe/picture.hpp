@@ -28,9 +28,15 @@ ORFIELD_API RgbImage bevPicture(const core::Grid<std::array<float, 3>>& bev);
 // `on` where mask != 0, `off` elsewhere.
 ORFIELD_API RgbImage maskPicture(const core::Grid<std::uint8_t>& mask, Rgb on = {255, 255, 255},
                                  Rgb off = {0, 0, 0});
-// Hue = angle in the body frame (0 = forward = red, counter-clockwise), value = strength; a
-// black arrow every `arrow_step` cells along the field (0 = no arrows).
-ORFIELD_API RgbImage fieldPicture(const core::OrField& field, int arrow_step = 20);
+// The one hue map of every field picture (field panels and plan panels): hue = direction in the
+// body frame (0 = forward = red, counter-clockwise: left = chartreuse, backwards = cyan, right =
+// violet), value = strength clamped to [0, 1] (0 = black). A non-finite vector is black.
+ORFIELD_API Rgb directionColour(const Eigen::Vector2f& v);
+// directionColour per cell, each cell `scale` x `scale` pixels (1..8); a black arrow every
+// `arrow_step` cells along the field (0 = no arrows).
+ORFIELD_API RgbImage fieldPicture(const core::OrField& field, int arrow_step = 20, int scale = 1);
+// Each pixel repeated `factor` x `factor` times (factor >= 1).
+ORFIELD_API RgbImage upscale(const RgbImage& image, int factor);
 // Draws a metric polyline of the grid's frame (points outside are clipped).
 ORFIELD_API void drawPath(RgbImage* image, const core::GridGeometry& geometry,
                           const core::Path& path, Rgb colour, int thickness = 1);

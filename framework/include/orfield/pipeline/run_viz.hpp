@@ -1,7 +1,11 @@
 // Pictures of an ablation run (viz/): for a few frames, one panel per field (the field with the
-// route window, its curve and the ground truth), one per method (its plan over its field, with
-// the tree or candidates), and one with every method's path over the BEV; per sequence, the
-// fused trajectory of every method against the ground truth and the OSM route.
+// route window, its curve, the free-space edge and the ground truth), one per method (its plan
+// over its field, with the tree or candidates, the route window, the free-space edge and the
+// ground truth), and one with every method's path over the BEV; per sequence, the fused
+// trajectory of every method against the ground truth and the OSM route. Every panel carries a
+// title (sequence, frame, field or method, category), a legend, a direction key and a scale bar
+// (eval/panel_picture.hpp); a method has the same colour (methodColour of its index in the run's
+// pairs) in every picture of the run.
 #pragma once
 
 #include <filesystem>
@@ -28,6 +32,8 @@ class ORFIELD_API RunViz {
 
   // Whether the next evaluated frame gets panels (counts the frames asked about).
   bool wants();
+  // Keeps the plan for the frame's panels; drawFrame draws it (with the frame's ground truth).
+  // `field` must stay valid until drawFrame.
   void drawPlan(const std::string& sequence, std::int64_t frame, const ResultRecord& row,
                 const core::OrField* field, const plugin::PlanResult& result,
                 const core::Observation& observation);
@@ -48,6 +54,16 @@ class ORFIELD_API RunViz {
                      const std::map<std::string, const core::OrField*>& fields,
                      const std::vector<ResultRecord>& rows);
   void note(const core::Status& status);
+  void drawPlanPanel(const std::string& tag, const core::Observation& observation,
+                     const core::Path& truth, const ResultRecord& row, const core::OrField* field,
+                     const plugin::PlanResult& result);
+
+  struct PendingPlan {
+    ResultRecord row;
+    const core::OrField* field = nullptr;
+    plugin::PlanResult result;
+  };
+  std::vector<PendingPlan> pending_;
 
   std::filesystem::path dir_;
   int every_, max_frames_;
@@ -55,7 +71,8 @@ class ORFIELD_API RunViz {
   bool warned_ = false;
 };
 
-// The colour of the method with this index in every picture of a run (12 distinct colours).
+// The colour of the method with this index in every picture of a run (observe::paletteColour:
+// pairwise different at any count).
 ORFIELD_API observe::Rgb methodColour(std::size_t index);
 
 // File-name form of a method or id ("Di.'/RRT" -> "Di._prime_RRT").
