@@ -67,6 +67,16 @@ core::Status writeSample(const std::filesystem::path& dir, const std::string& na
   return io::writeFileAtomic(dir / (name + ".json"), h.dump(2) + "\n");
 }
 
+namespace {
+
+// The string at `key` of an object; empty when it is absent or not a string.
+std::string stringField(const nlohmann::json& h, const char* key) {
+  const auto it = h.find(key);
+  return it != h.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+}  // namespace
+
 core::Expected<SampleTensors> readSample(const std::filesystem::path& json_file) {
   std::ifstream in(json_file);
   if (!in) return core::ioError("cannot open sample header " + json_file.string());
@@ -76,7 +86,9 @@ core::Expected<SampleTensors> readSample(const std::filesystem::path& json_file)
   } catch (const std::exception& e) {
     return core::parseError(json_file.string() + ": " + e.what());
   }
-  if (h.value("format", "") != "orfield-sample-v1" || h.value("dtype", "") != "float32") {
+  // value() throws on a non-object header or a non-string field (found by fuzz_sample_header).
+  if (!h.is_object()) return core::parseError(json_file.string() + ": not a JSON object");
+  if (stringField(h, "format") != "orfield-sample-v1" || stringField(h, "dtype") != "float32") {
     return core::parseError(json_file.string() + ": format/dtype is not orfield-sample-v1/float32");
   }
   SampleTensors t;
@@ -91,7 +103,9 @@ core::Expected<SampleTensors> readSample(const std::filesystem::path& json_file)
     return core::parseError(json_file.string() + ": bad shape");
   }
   const std::size_t n = static_cast<std::size_t>(t.rows) * t.cols;
-  const auto bin_file = json_file.parent_path() / h.value("data", "");
+  const std::string data = stringField(h, "data");
+  if (data.empty()) return core::parseError(json_file.string() + ": data: not a file name");
+  const auto bin_file = json_file.parent_path() / data;
   std::ifstream bin(bin_file, std::ios::binary | std::ios::ate);
   if (!bin) return core::ioError("cannot open sample data " + bin_file.string());
   if (static_cast<std::size_t>(bin.tellg()) != 8 * n * sizeof(float)) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "orfield/observe/dataset_format.hpp"
 #include "orfield/observe/training_labels.hpp"
@@ -100,6 +101,25 @@ TEST(DatasetFormat, WritesAndReadsASampleBack) {
   auto bad = readSample(dir / "sample_000000.json");
   ASSERT_FALSE(bad.hasValue());
   EXPECT_NE(bad.status().message().find("sample_000000.bin"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// Found by fuzz/fuzz_sample_header (fuzz/corpus/sample_header/crash_header_is_a_string): a header
+// that is JSON but not an object, or whose fields are not strings, is an error naming the file,
+// not an uncaught nlohmann::json::type_error.
+TEST(DatasetFormat, AHeaderThatIsNotAnObjectOrHasNonStringFieldsIsAnError) {
+  const auto dir = std::filesystem::temp_directory_path() / "orfield_dataset_format_bad_header";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "sample.json";
+  for (const char* text :
+       {"\"offset\": 0", "[1, 2]", "{\"format\": 1, \"dtype\": \"float32\"}",
+        "{\"format\": \"orfield-sample-v1\", \"dtype\": \"float32\", \"data\": 7, "
+        "\"tensors\": [{\"shape\": [6, 2, 2]}]}"}) {
+    std::ofstream(file) << text;
+    const auto r = readSample(file);
+    ASSERT_FALSE(r.hasValue()) << text;
+    EXPECT_NE(r.status().message().find("sample.json"), std::string::npos) << r.status().message();
+  }
   std::filesystem::remove_all(dir);
 }
 
