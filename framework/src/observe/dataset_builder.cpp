@@ -4,11 +4,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <random>
 
 #include "orfield/config/yaml_read.hpp"
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/dataset_format.hpp"
+#include "orfield/observe/dataset_shard.hpp"
 #include "orfield/observe/sequence_frame.hpp"
 
 namespace orfield::observe {
@@ -113,9 +115,68 @@ core::Expected<FrameTrainingInputs> frameTrainingInputs(const core::Frame& frame
   return in;
 }
 
+namespace {
+
+// The frames of the config that have a scan, in order.
+std::vector<long> datasetFrames(const DatasetConfig& c, const io::KittiSequence& seq) {
+  std::size_t scans = 0;
+  while (std::filesystem::exists(seq.scanPath(scans))) ++scans;
+  const long last = c.last_frame < 0 ? static_cast<long>(scans) - 1
+                                     : std::min<long>(c.last_frame, static_cast<long>(scans) - 1);
+  std::vector<long> frames;
+  for (long i = c.first_frame; i <= last; i += c.frame_step) frames.push_back(i);
+  return frames;
+}
+
+// The draws of one frame's samples: seeded by the dataset's seed and the frame alone, so a
+// shard draws what the whole build draws.
+std::mt19937_64 frameRng(std::uint64_t seed, long frame) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(frame)};
+  return std::mt19937_64(seq);
+}
+
+// One frame's samples, named by their place in the whole build; appended to `index`.
+core::Status writeFrameSamples(const DatasetConfig& c, const io::KittiSequence& seq, long frame,
+                               std::size_t first_sample, const std::filesystem::path& out,
+                               nlohmann::json* index, DatasetSummary* summary, double* label_ms) {
+  auto loaded = loadSequenceFrame(seq, static_cast<std::size_t>(frame), {});
+  if (!loaded) return loaded.status();
+  auto inputs = frameTrainingInputs(*loaded, c.observation);
+  if (!inputs) return inputs.status().withContext("frame " + std::to_string(frame));
+  const auto& [partial, free, blind] = *inputs;
+  std::mt19937_64 rng = frameRng(c.seed, frame);
+  for (int s = 0; s < c.samples_per_frame; ++s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto sample = makeTrainingSample(partial, free, blind, c.labels, &rng);
+    *label_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!sample) return sample.status();
+    char name[64];
+    std::snprintf(name, sizeof(name), "sample_%06zu", first_sample + static_cast<std::size_t>(s));
+    ORFIELD_RETURN_IF_ERROR(writeSample(out, name, toTensors(*sample)));
+    index->push_back({{"name", name}, {"frame", frame}, {"has_route", sample->has_route}});
+    ++summary->samples;
+    summary->with_route += sample->has_route;
+  }
+  return core::Status::ok();
+}
+
+}  // namespace
+
 core::Expected<DatasetSummary> buildDataset(
     const DatasetConfig& c, const std::filesystem::path& out,
     const std::function<void(std::size_t, std::size_t)>& progress) {
+  return buildDatasetShard(c, out, DatasetShard{}, progress);
+}
+
+core::Expected<DatasetSummary> buildDatasetShard(
+    const DatasetConfig& c, const std::filesystem::path& out, DatasetShard shard,
+    const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    return core::invalidArgument("dataset shard " + std::to_string(shard.index) + "/" +
+                                 std::to_string(shard.count) + ": need 0 <= I < N");
+  }
   auto seq = io::KittiSequence::open(c.sequence);
   if (!seq) return seq.status();
   if (!seq->hasScans())
@@ -123,46 +184,31 @@ core::Expected<DatasetSummary> buildDataset(
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) return core::ioError("cannot create " + out.string() + ": " + ec.message());
-  std::size_t scans = 0;
-  while (std::filesystem::exists(seq->scanPath(scans))) ++scans;
-  const long last = c.last_frame < 0 ? static_cast<long>(scans) - 1
-                                     : std::min<long>(c.last_frame, static_cast<long>(scans) - 1);
-  std::vector<long> frames;
-  for (long i = c.first_frame; i <= last; i += c.frame_step) frames.push_back(i);
-  std::mt19937_64 rng(c.seed);
+  const std::vector<long> frames = datasetFrames(c, *seq);
   DatasetSummary summary;
   double label_ms = 0.0;
   nlohmann::json index = nlohmann::json::array();
-  const BevParams& bev = c.observation.bev;
-  for (std::size_t n = 0; n < frames.size(); ++n) {
-    auto frame = loadSequenceFrame(*seq, static_cast<std::size_t>(frames[n]), {});
-    if (!frame) return frame.status();
-    auto inputs = frameTrainingInputs(*frame, c.observation);
-    if (!inputs) return inputs.status().withContext("frame " + std::to_string(frames[n]));
-    const auto& [partial, free, blind] = *inputs;
-    for (int s = 0; s < c.samples_per_frame; ++s) {
-      const auto t0 = std::chrono::steady_clock::now();
-      auto sample = makeTrainingSample(partial, free, blind, c.labels, &rng);
-      label_ms +=
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if (!sample) return sample.status();
-      char name[64];
-      std::snprintf(name, sizeof(name), "sample_%06zu", summary.samples);
-      ORFIELD_RETURN_IF_ERROR(writeSample(out, name, toTensors(*sample)));
-      index.push_back({{"name", name}, {"frame", frames[n]}, {"has_route", sample->has_route}});
-      ++summary.samples;
-      summary.with_route += sample->has_route;
-    }
-    if (progress) progress(n + 1, frames.size());
+  const std::size_t count = static_cast<std::size_t>(shard.count);
+  const std::size_t mine =
+      (frames.size() + count - 1 - static_cast<std::size_t>(shard.index)) / count;
+  std::size_t done = 0;
+  for (std::size_t n = static_cast<std::size_t>(shard.index); n < frames.size(); n += count) {
+    const std::size_t first = n * static_cast<std::size_t>(c.samples_per_frame);
+    ORFIELD_RETURN_IF_ERROR(
+        writeFrameSamples(c, *seq, frames[n], first, out, &index, &summary, &label_ms));
+    if (progress) progress(++done, mine);
   }
   summary.label_ms_per_sample =
       summary.samples ? label_ms / static_cast<double>(summary.samples) : 0.0;
+  const BevParams& bev = c.observation.bev;
   nlohmann::json doc{{"format", "orfield-sample-v1"},
                      {"sequence", c.sequence.string()},
                      {"rows", bev.geometry.rows},
                      {"cols", bev.geometry.cols},
                      {"resolution_m", bev.geometry.resolution_m},
                      {"samples", index}};
+  if (shard.count > 1)
+    doc["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
   ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(out / "index.json", doc.dump(2) + "\n"));
   return summary;
 }

@@ -19,6 +19,7 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/training_labels.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dataset_format.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dataset_builder.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dataset_merge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sequence_frame.cpp
   ${CMAKE_CURRENT_LIST_DIR}/field_set.cpp
   ${CMAKE_CURRENT_LIST_DIR}/picture.cpp

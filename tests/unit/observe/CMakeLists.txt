@@ -16,3 +16,4 @@ orfield_add_test(observe_test SOURCES
   picture_palette_test.cpp)
 orfield_add_test(field_sources_kitti_test SOURCES field_sources_kitti_test.cpp)
 target_include_directories(field_sources_kitti_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/fields)
+orfield_add_test(dataset_shard_test SOURCES dataset_shard_test.cpp)
