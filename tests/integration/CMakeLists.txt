@@ -61,3 +61,10 @@ add_test(NAME cli.ablate_killed_at_random_moments_resumes_to_the_same_rows
 set_tests_properties(cli.ablate_killed_at_random_moments_resumes_to_the_same_rows PROPERTIES
                      LABELS integration TIMEOUT 600 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
                      ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+# `orfield serve` on the sim driver in closed loop (serve_test.sh): a bounded run's records, SIGTERM
+# mid-run (exit 130, a final stop), bad input.
+foreach(_case closed_loop sigterm bad_input)
+  add_test(NAME cli.serve_${_case} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/serve_test.sh" ${_case} "${_cli}")
+  set_tests_properties(cli.serve_${_case} PROPERTIES LABELS integration TIMEOUT 300
+                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+endforeach()

@@ -74,6 +74,14 @@ core::Expected<RunSetup> serveSetup(const config::Experiment& experiment, plugin
                                     "the scans and takes the paths)");
   // Online: the route is localised from the past only. The simulator's car starts at its route's
   // start (a closed tour passes its start again later).
+  if (!options.method.empty()) {
+    auto pairs = selectPairs(experiment, {options.method});
+    if (!pairs) {  // the selection's message names --only: say --method
+      std::string m = pairs.status().message();
+      if (m.rfind("--only", 0) == 0) m = "--method" + m.substr(6);
+      return core::Status(pairs.status().code(), experiment.file.string() + ": " + m);
+    }
+  }
   const bool sim = experiment.driver->type == "sim";
   auto setup = RunSetup::create(experiment, host,
                                 options.method.empty() ? std::vector<std::string>{}
