@@ -68,3 +68,10 @@ foreach(_case closed_loop sigterm bad_input)
   set_tests_properties(cli.serve_${_case} PROPERTIES LABELS integration TIMEOUT 300
                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
 endforeach()
+# Issue 15 item 6: report.html of a small ablation opens from its folder in headless Chromium
+# (report_chromium_test.sh; exit 77 = skipped where chromium is absent).
+add_test(NAME report.html_opens_in_headless_chromium_with_every_picture
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/report_chromium_test.sh" "${_cli}")
+set_tests_properties(report.html_opens_in_headless_chromium_with_every_picture PROPERTIES
+                     LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
+                     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

@@ -39,6 +39,7 @@ core::Status TrajectoryPictureOptions::validate() const {
 }
 
 MapView trajectoryFrame(const core::Path& ground_truth_map,
+                        const std::vector<TrajectoryLayer>& methods,
                         const TrajectoryPictureOptions& options) {
   Vector2d lo = Vector2d::Constant(std::numeric_limits<double>::infinity());
   Vector2d hi = -lo;
@@ -48,6 +49,18 @@ MapView trajectoryFrame(const core::Path& ground_truth_map,
     hi = hi.cwiseMax(q);
   }
   if (!lo.allFinite()) lo = hi = Vector2d::Zero();
+  const Vector2d reach_lo = lo - Vector2d::Constant(kMethodReachM);
+  const Vector2d reach_hi = hi + Vector2d::Constant(kMethodReachM);
+  for (const TrajectoryLayer& layer : methods) {
+    for (const Vector2d& q : layer.path_map.points) {
+      if (!q.allFinite() || (q.array() < reach_lo.array()).any() ||
+          (q.array() > reach_hi.array()).any()) {
+        continue;
+      }
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+  }
   return fitMapView(lo, hi, options.width_px, options.margin_m);
 }
 
@@ -62,7 +75,7 @@ core::Status writeTrajectoryPicture(const std::filesystem::path& png,
   if (!hasFinite(ground_truth_map)) {
     return core::invalidArgument(where + "the ground-truth trajectory has no finite point");
   }
-  const MapView view = trajectoryFrame(ground_truth_map, options);
+  const MapView view = trajectoryFrame(ground_truth_map, methods, options);
   observe::RgbImage image = blankPicture(view, kWhite);
   drawMapPath(&image, view, route_map, kRouteGrey, 2, LineStyle::kDashed);
   drawMapPath(&image, view, ground_truth_map, kBlack, 3);

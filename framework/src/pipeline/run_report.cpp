@@ -125,7 +125,7 @@ const char* kStyle =
     ".pics{display:flex;flex-wrap:wrap;gap:10px}"
     "figure{margin:0;width:460px}figure img{width:100%;border:1px solid #999}"
     "figcaption{font-size:0.75em;word-break:break-all}"
-    "figure.wide{width:100%;max-width:1400px}";
+    "figure.wide{width:100%;max-width:900px}td{white-space:nowrap}";
 
 void pictureSection(std::ostringstream& html, const std::vector<std::string>& pictures) {
   html << "<h1 id=\"pictures\">Pictures</h1>\n";

@@ -58,7 +58,7 @@ TEST(TrajectoryPicture, WritesAPngWithTheMethodColours) {
   ASSERT_TRUE(s.isOk()) << s.toString();
   const cv::Mat img = cv::imread(file.string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());
-  const MapView view = trajectoryFrame(arc(50.0, 0.0, 100), options);
+  const MapView view = trajectoryFrame(arc(50.0, 0.0, 100), {}, options);
   EXPECT_EQ(view.cols, 800);
   EXPECT_GT(img.cols, 800);  // the key strip
   EXPECT_GE(view.rows, 200);
@@ -119,8 +119,8 @@ TEST(TrajectoryPicture, ASinglePointAndALongNarrowSceneStayWithinBounds) {
   options.width_px = 300;
   ASSERT_TRUE(writeTrajectoryPicture(dir / "tall.png", tall, {}, {}, options).isOk());
   img = cv::imread((dir / "tall.png").string(), cv::IMREAD_COLOR);
-  EXPECT_EQ(trajectoryFrame(tall, options).cols, 300);
-  EXPECT_EQ(trajectoryFrame(tall, options).rows, 1200);
+  EXPECT_EQ(trajectoryFrame(tall, {}, options).cols, 300);
+  EXPECT_EQ(trajectoryFrame(tall, {}, options).rows, 1200);
   EXPECT_EQ(img.rows, 1200 + 40);  // the map and the title band
   std::filesystem::remove_all(dir);
 }
@@ -135,7 +135,9 @@ TEST(TrajectoryPicture, TheFrameFollowsTheDrivenPartNotTheWholeRoute) {
   TrajectoryPictureOptions options;
   options.width_px = 1200;
   options.margin_m = 10.0;
-  const MapView view = trajectoryFrame(driven, options);
+  core::Path stray = driven;  // a method that flies off 500 m does not widen the frame
+  stray.points.emplace_back(100.0, 500.0);
+  const MapView view = trajectoryFrame(driven, {{"stray", stray}}, options);
   // 120 m wide, 21 m tall (at least 1 m of extent plus the margins): 210 px, not the route's 1 km.
   EXPECT_EQ(view.cols, 1200);
   EXPECT_EQ(view.rows, 210);

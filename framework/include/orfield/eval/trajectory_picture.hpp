@@ -37,18 +37,23 @@ struct ORFIELD_API TrajectoryPictureOptions {
 };
 
 // Writes the picture to `png` atomically. The map part is `width_px` wide and fits every finite
-// point of the ground truth plus the margin; its height is the extent's aspect times the width,
-// kept within [200 px, 4 x width] (the content is centred when the range is clamped). Non-finite
-// points are skipped (the polyline is broken there). An empty or all-NaN ground truth, or invalid
-// options, is an error naming the file, and nothing is written.
+// point of the ground truth (and the methods' points near it, trajectoryFrame) plus the margin; its
+// height is the extent's aspect times the width, kept within [200 px, 4 x width] (the content is
+// centred when the range is clamped). Non-finite points are skipped (the polyline is broken there).
+// An empty or all-NaN ground truth, or invalid options, is an error naming the file, and nothing is
+// written.
 ORFIELD_API core::Status writeTrajectoryPicture(const std::filesystem::path& png,
                                                 const core::Path& ground_truth_map,
                                                 const core::Path& route_map,
                                                 const std::vector<TrajectoryLayer>& methods,
                                                 const TrajectoryPictureOptions& options = {});
 
-// The map view writeTrajectoryPicture draws with (the frame around the ground truth).
+// The map view writeTrajectoryPicture draws with: the frame around the ground truth and the
+// methods' points within kMethodReachM of the ground truth's bounding box (a method that strays
+// farther is clipped, so the frame stays on the driven part).
+inline constexpr double kMethodReachM = 25.0;
 ORFIELD_API MapView trajectoryFrame(const core::Path& ground_truth_map,
+                                    const std::vector<TrajectoryLayer>& methods = {},
                                     const TrajectoryPictureOptions& options = {});
 
 }  // namespace orfield::eval
