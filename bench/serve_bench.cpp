@@ -4,7 +4,7 @@
 // Each run reports the serve summary's figures as counters: median / p95 / max cycle ms (scan
 // arrival to the end of the cycle's compute and command), late and stalled cycles (past the
 // 100 ms deadline: at 10 Hz each one is a scan that arrived while serve was busy), stops.
-//   build/bench/bin/serve_bench --benchmark_counters_tabular=true
+//   build/bench/bin/serve_bench --benchmark_counters_tabular=true   (serve/sim/IOr_Bez, DOr_Bez)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -58,14 +58,18 @@ void serveSim(benchmark::State& state, const std::string& method) {
   state.counters["dropped"] = static_cast<double>(last.dropped);
 }
 
-BENCHMARK_CAPTURE(serveSim, IOr_Bez, std::string("IOr/Bez"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(serveSim, DOr_Bez, std::string("DOr/Bez"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->UseRealTime();
+// Names as the other benchmarks: the framework function first.
+const bool kRegistered = [] {
+  for (const char* method : {"IOr/Bez", "DOr/Bez"}) {
+    std::string name = std::string("serve/sim/") + method;
+    name[name.find('/', 10)] = '_';
+    benchmark::RegisterBenchmark(name.c_str(), serveSim, std::string(method))
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1)
+        ->UseRealTime();
+  }
+  return true;
+}();
 
 }  // namespace
 
