@@ -5,8 +5,9 @@
 # Frames 0-399 of the tour hold straight roads, a left turn (frame 66), a right turn (126-151) and
 # the roundabout (381-398, uturn_left), so summary.md's per-category rows differ by method;
 # demo.sh evaluates every second frame (--frames 0:400:2) to stay quick on 2 cores. uturn_right
-# has no frames: the simulator's roundabouts are counter-clockwise and a dead end's U-turn is cut
-# out of the route window (observe/route_window.hpp), so its row shows 0 frames.
+# has no frames on this drive (its row shows 0): the roundabouts are counter-clockwise, a dead
+# end's U-turn is cut out of the route window (observe/route_window.hpp), and no two right turns
+# of these 400 frames fall into one window.
 name: demo_manoeuvres
 description: Dense seeded town, a closed tour through turns and a roundabout, every field source x planner, paper metrics at 10 m and 20 m.
 seed: 7
