@@ -1,6 +1,7 @@
 # Bundled plugins: plugins/template and one folder per plugin under plugins/<kind>/<name>/
 # (fields, planners, drivers), each with its own CMakeLists.txt calling orfield_add_plugin().
-# The template is built and tested but not installed: it is there to be copied.
+# The templates (template: a planner, template_field, template_driver) are built and tested but
+# not installed: they are there to be copied (docs/writing-a-plugin.md).
 
 # orfield_add_plugin_test(<type> <source> DIR_MACRO <NAME> [NEEDS <type>...])
 # The GoogleTest program <source> beside a bundled plugin: linked with the framework, <NAME>
@@ -28,6 +29,8 @@ endfunction()
 
 set(ORFIELD_SKIP_PLUGIN_INSTALL ON)
 add_subdirectory(template)
+add_subdirectory(template_field)
+add_subdirectory(template_driver)
 unset(ORFIELD_SKIP_PLUGIN_INSTALL)
 file(GLOB _orfield_plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/fields/*/CMakeLists.txt"

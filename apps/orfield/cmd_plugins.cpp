@@ -1,10 +1,13 @@
-// `orfield plugins list|info`: what the plugin host finds, and one plugin's schema and defaults.
+// `orfield plugins list|info|check`: what the plugin host finds, one plugin's schema and
+// defaults, and the conformance checks (pipeline/plugin_check.hpp) run on one plugin.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
 #include "command.hpp"
+#include "orfield/pipeline/plugin_check.hpp"
 
 namespace orfield::cli {
 namespace {
@@ -46,6 +49,48 @@ void printParams(const config::ParamSchema& schema, const std::string& prefix) {
   }
 }
 
+struct CheckArgs {
+  std::string type;
+  std::vector<std::string> params;  // KEY=VALUE, VALUE read as YAML
+  int frames = 50;
+};
+
+void runCheck(const CheckArgs& args, GlobalOptions& options) {
+  auto host = makeHost(options, makeCliLogger(options));
+  (void)host->scan();
+  pipeline::PluginCheckOptions check;
+  check.params = YAML::Node(YAML::NodeType::Map);
+  for (const std::string& kv : args.params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "orfield plugins check: --param '" << kv << "' is not KEY=VALUE\n";
+      throw Exit{2};
+    }
+    try {
+      check.params[kv.substr(0, eq)] = YAML::Load(kv.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      std::cerr << "orfield plugins check: --param '" << kv << "': " << e.what() << "\n";
+      throw Exit{2};
+    }
+  }
+  check.config_dir = std::filesystem::current_path();
+  check.max_frames = args.frames;
+  auto report = pipeline::checkPlugin(*host, args.type, check);
+  if (!report) {
+    std::cerr << "orfield plugins check: " << report.status().message() << "\n";
+    throw Exit{1};
+  }
+  std::cout << args.type << " (" << plugin::pluginKindName(report->kind) << ")\n";
+  for (const auto& c : report->checks) {
+    std::cout << (c.passed ? "  PASS " : "  FAIL ") << c.name << (c.passed ? "" : ": " + c.detail)
+              << "\n";
+  }
+  const int failed = report->failed();
+  std::cout << (failed == 0 ? "OK" : "FAILED") << ": " << report->checks.size() - failed << " of "
+            << report->checks.size() << " checks passed\n";
+  if (failed > 0) throw Exit{1};
+}
+
 void setup(CLI::App& app, GlobalOptions& options) {
   auto* plugins =
       app.add_subcommand("plugins", "List the plugins found, or show one plugin's schema");
@@ -54,7 +99,9 @@ void setup(CLI::App& app, GlobalOptions& options) {
       "Examples:\n"
       "  orfield plugins list\n"
       "  orfield plugins info field_rrt_star\n"
-      "See `orfield plugins list --help` and `orfield plugins info --help`.");
+      "  orfield plugins check field_bezier\n"
+      "See `orfield plugins list --help`, `orfield plugins info --help` and\n"
+      "`orfield plugins check --help`.");
 
   auto* list = plugins->add_subcommand("list", "List every plugin found on the search path");
   list->footer(
@@ -90,8 +137,8 @@ void setup(CLI::App& app, GlobalOptions& options) {
   info->add_option("TYPE", *type, "Plugin type, as in `plugins list`")->required();
   info->footer(
       "Examples:\n"
-      "  orfield plugins info template\n"
-      "  orfield plugins info field_rrt_star");
+      "  orfield plugins info field_rrt_star\n"
+      "  ORFIELD_PLUGIN_PATH=~/my_planner/build orfield plugins info my_planner");
   info->callback([&options, type] {
     auto host = makeHost(options, makeCliLogger(options));
     (void)host->scan();
@@ -116,6 +163,24 @@ void setup(CLI::App& app, GlobalOptions& options) {
     defaults << p.schema->defaults();
     std::cout << "\ndefaults (YAML):\n" << defaults.c_str() << "\n";
   });
+
+  auto* check = plugins->add_subcommand(
+      "check", "Run the conformance checks on one plugin found on the search path");
+  auto args = std::make_shared<CheckArgs>();
+  check->add_option("TYPE", args->type, "Plugin type, as in `plugins list`")->required();
+  check->add_option("--param", args->params,
+                    "KEY=VALUE over the schema's defaults (VALUE read as YAML); repeatable");
+  check->add_option("--frames", args->frames, "Drivers: frames read at most")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  check->footer(
+      "Examples:\n"
+      "  orfield plugins check field_bezier\n"
+      "  ORFIELD_PLUGIN_PATH=~/my_planner/build orfield plugins check my_planner\n"
+      "  orfield plugins check replay --param root=/data/kitti --param max_frames=4\n"
+      "Field sources, planners and drivers get the checks of the conformance battery\n"
+      "(docs/writing-a-plugin.md). Exit 0 every check passed, 1 a check failed or no such plugin.");
+  check->callback([&options, args] { runCheck(*args, options); });
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// `orfield run`: a dry run of an experiment (every plugin created and run once on a synthetic
-// frame) into a run folder.
+// `orfield run`: a dry run of an experiment (the driver created and its first frame read, every
+// plugin of the pairs created, each pair run once on a synthetic frame) into a run folder.
 #include <iostream>
 
 #include "command.hpp"
@@ -11,7 +11,7 @@ namespace orfield::cli {
 namespace {
 
 void setup(CLI::App& app, GlobalOptions& options) {
-  auto* run = app.add_subcommand("run", "Dry-run an experiment: create every plugin, plan once");
+  auto* run = app.add_subcommand("run", "Dry-run an experiment: create every plugin, plan each pair once");
   auto file = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("runs");
   run->add_option("CONFIG", *file, "Experiment YAML")->required();
@@ -19,9 +19,11 @@ void setup(CLI::App& app, GlobalOptions& options) {
       ->capture_default_str();
   run->footer(
       "Examples:\n"
-      "  orfield run configs/examples/template.yaml\n"
-      "  orfield run configs/examples/template.yaml --out /tmp/runs\n"
-      "Writes config.yaml, results.csv and summary.md; <out>/latest points at the run.");
+      "  orfield run configs/ablation/demo.yaml\n"
+      "  orfield run configs/ablation/demo.yaml --out /tmp/runs\n"
+      "Creates the driver (reads its first frame) and every plugin of the pairs, computes each\n"
+      "field and plans each pair once on a synthetic straight road. Writes config.yaml,\n"
+      "results.csv and summary.md; <out>/latest points at the run. Exit 1 when anything failed.");
   run->callback([&options, file, out] {
     auto logger = makeCliLogger(options);
     auto host = makeHost(options, logger);
@@ -41,7 +43,10 @@ void setup(CLI::App& app, GlobalOptions& options) {
       throw Exit{1};
     }
     std::cout << "run folder: " << dir->string() << "\n";
-    if (summary->planners_failed + summary->fields_failed > 0) throw Exit{1};
+    if (summary->failures() == 0) return;
+    std::cerr << *file << ": the dry run failed (" << summary->failures() << " problem(s)):\n";
+    for (const std::string& p : summary->problems) std::cerr << "  " << p << "\n";
+    throw Exit{1};
   });
 }
 

@@ -61,6 +61,22 @@ add_test(NAME cli.ablate_killed_at_random_moments_resumes_to_the_same_rows
 set_tests_properties(cli.ablate_killed_at_random_moments_resumes_to_the_same_rows PROPERTIES
                      LABELS integration TIMEOUT 600 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
                      ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+# Issue 15 (a newcomer's first hour), items 4, 5 and 7: validate checks what the run will need,
+# the dry run works on every shipped config, `orfield plugins check` (newcomer_*.sh).
+foreach(_case missing_data sim_configs wrapper_ids plugin_checks)
+  add_test(NAME newcomer.validate_${_case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/newcomer_validate_test.sh" ${_case} "${_cli}")
+  set_tests_properties(newcomer.validate_${_case} PROPERTIES LABELS integration TIMEOUT 300
+                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+endforeach()
+add_test(NAME newcomer.dry_run_every_shipped_config
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/newcomer_dry_run_test.sh" "${_cli}")
+add_test(NAME newcomer.plugins_check_runs_the_conformance_checks
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/newcomer_plugins_test.sh" "${_cli}")
+set_tests_properties(newcomer.dry_run_every_shipped_config
+                     newcomer.plugins_check_runs_the_conformance_checks PROPERTIES
+                     LABELS integration TIMEOUT 900 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                     ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
 # `orfield serve` on the sim driver in closed loop (serve_test.sh): a bounded run's records, SIGTERM
 # mid-run (exit 130, a final stop), bad input.
 foreach(_case closed_loop sigterm bad_input)

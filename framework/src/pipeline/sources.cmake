@@ -4,6 +4,9 @@
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/run_folder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dry_run.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/experiment_check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/synthetic_scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plugin_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/evaluation_settings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plugin_set.cpp
   ${CMAKE_CURRENT_LIST_DIR}/result_record.cpp

@@ -1,12 +1,18 @@
-// Dry run: creates every plugin of an experiment and plans once with every configured planner on a
-// synthetic frame (an empty scan and a straight-ahead field on the default grid). It checks a
-// configuration end to end and is what `orfield run` does until drivers and the ablation runner
-// take over. Writes config.yaml, results.csv and summary.md into the run folder.
+// Dry run (`orfield run`): checks an experiment end to end without its data stream. It runs the
+// experiment checks (pipeline/experiment_check.hpp: files the parameters name, the driver created
+// and its first frame read, every plugin of the ablation pairs created as the runner creates
+// them, wrappers reaching their base by id), then computes every used field once and plans once
+// with every pair on a synthetic frame (pipeline/synthetic_scene.hpp: a straight road with free
+// space, the OSM route window, its curve, initial field and distance map, on the experiment's
+// observation grid). Writes config.yaml, results.csv (one row per driver, field and pair) and
+// summary.md into the run folder.
 #pragma once
 
 #include <spdlog/logger.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "orfield/config/experiment.hpp"
 #include "orfield/core/status.hpp"
@@ -16,10 +22,13 @@
 namespace orfield::pipeline {
 
 struct DryRunSummary {
-  int planners_run = 0;
+  int planners_run = 0;  // (field, planner) pairs planned
   int planners_failed = 0;
   int fields_run = 0;
   int fields_failed = 0;
+  int setup_failed = 0;               // problems of the checks (driver, files, plugin creation)
+  std::vector<std::string> problems;  // every failure, one line each ("key.path: message")
+  int failures() const { return planners_failed + fields_failed + setup_failed; }
 };
 
 ORFIELD_API core::Expected<DryRunSummary> dryRun(const config::Experiment& experiment,

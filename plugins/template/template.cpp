@@ -1,9 +1,12 @@
 // template: the smallest complete orfield planner. It drives straight ahead along the start
-// heading. Copy this folder to start a plugin (docs/writing-a-plugin.md).
+// heading and reports the path's field energy. Copy this folder to start a planner
+// (docs/writing-a-plugin.md); plugins/template_field and plugins/template_driver are the field
+// source and driver to copy.
 #include <chrono>
 #include <cmath>
 #include <string>
 
+#include "orfield/plan/field_energy.hpp"
 #include "orfield/plugin/register.hpp"
 
 namespace orfield_template {
@@ -51,6 +54,12 @@ class StraightPlanner : public orfield::plugin::Planner {
     }
     result->debug.status = orfield::plugin::PlanStatus::kExactSolution;
     result->debug.iterations = 1;
+    // The path's field energy (paper III-C, unitless; lower = better aligned with the field):
+    // what the runner's tables compare. Only on a valid field: a planner claims no energy from
+    // a missing or broken one.
+    result->debug.energy = 0.0;
+    if (request.field != nullptr && request.field->validate().isOk())
+      result->debug.energy = orfield::plan::FieldEnergy(*request.field).path(result->path);
     result->debug.time_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return Status::ok();

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "orfield/log/logging.hpp"
+#include "orfield/plan/field_energy.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace {
@@ -38,6 +39,24 @@ TEST(TemplatePlanner, DrivesStraightAlongTheStartHeading) {
   EXPECT_NEAR(result.path.points.back().y(), 12.0, 1e-9);
   EXPECT_NEAR(result.path.lengthM(), 10.0, 1e-9);
   EXPECT_EQ(result.debug.status, orfield::plugin::PlanStatus::kExactSolution);
+}
+
+TEST(TemplatePlanner, ReportsTheFieldEnergyOfItsPath) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  auto planner = loadTemplate(host);
+  ASSERT_TRUE(planner);
+  const auto grid = orfield::core::GridGeometry::centred(0.16, 400, 400);
+  const auto along = orfield::core::OrField::uniform(grid, {1.f, 0.f});
+  const auto across = orfield::core::OrField::uniform(grid, {0.f, 1.f});
+  orfield::plugin::PlanRequest request;
+  orfield::plugin::PlanResult a, b;
+  request.field = &along;
+  ASSERT_TRUE(planner->plan(request, &a).isOk());
+  request.field = &across;
+  ASSERT_TRUE(planner->plan(request, &b).isOk());
+  EXPECT_NEAR(a.debug.energy, orfield::plan::FieldEnergy(along).path(a.path), 1e-9);
+  EXPECT_NEAR(b.debug.energy, orfield::plan::FieldEnergy(across).path(b.path), 1e-9);
+  EXPECT_LT(a.debug.energy, b.debug.energy) << "a path along the field costs less than across it";
 }
 
 TEST(TemplatePlanner, RejectsANonFiniteStart) {

@@ -1,0 +1,53 @@
+// Plugin check (`orfield plugins check TYPE`): the conformance battery's behavioural checks run
+// on one plugin found on the search path, so that a plugin outside the orfield tree is checked as
+// the bundled ones are (tests/conformance/ runs the full battery in-tree). Per kind:
+// * field source: a valid forward field on the synthetic straight road (pipeline/synthetic_scene),
+//   on the observation's grid, the same field twice, another grid followed or refused naming both;
+// * planner: a path from the ego along the road (ends > 15 m ahead, stays within 4.5 m of its
+//   centre), debug.energy = plan::FieldEnergy(field).path(path), the same seed gives the same
+//   path, the time budget respected (3 ms + 50 ms slack), empty/NaN/zero fields answered with a
+//   Status (never kInternal, never a throw);
+// * driver: frames with finite poses and non-decreasing stamps, then kEndOfData (within
+//   `max_frames`), a null frame refused, the optional seek(0) replays the first frame, the
+//   optional publish() answers.
+// The plugin is created with its schema's defaults merged under `params`.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "orfield/core/expected.hpp"
+#include "orfield/export.hpp"
+#include "orfield/plugin/plugin_host.hpp"
+#include "orfield/plugin/plugin_kind.hpp"
+
+namespace orfield::pipeline {
+
+struct CheckOutcome {
+  std::string name;  // what was checked, as a sentence
+  bool passed = false;
+  std::string detail;  // why it failed (empty when passed)
+};
+
+struct ORFIELD_API PluginCheckReport {
+  std::string type;
+  plugin::PluginKind kind = plugin::PluginKind::kPlanner;
+  std::vector<CheckOutcome> checks;
+  int failed() const;
+};
+
+struct PluginCheckOptions {
+  YAML::Node params;                 // merged over the schema's defaults (null = defaults)
+  std::filesystem::path config_dir;  // the context's config_dir (relative paths)
+  int max_frames = 50;               // drivers: frames read at most
+};
+
+// Fails (kNotFound) when no plugin of that type is on the host's search path.
+ORFIELD_API core::Expected<PluginCheckReport> checkPlugin(plugin::PluginHost& host,
+                                                          const std::string& type,
+                                                          const PluginCheckOptions& options);
+
+}  // namespace orfield::pipeline
