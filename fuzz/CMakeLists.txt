@@ -57,3 +57,7 @@ foreach(_t IN LISTS ORFIELD_FUZZ_TARGETS)
   target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer,${_san})
   set_target_properties(fuzz_${_t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 endforeach()
+
+# Third-party undefined behaviour that the fuzzers would otherwise stop at (each entry says why).
+set_source_files_properties(${_src}/geo/road_graph.cpp PROPERTIES COMPILE_OPTIONS
+  "-fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/ubsan_ignorelist.txt")
