@@ -57,12 +57,16 @@ void run(SlurmArgs& args, const GlobalOptions& options) {
 
 void setup(CLI::App& app, GlobalOptions& options) {
   auto* cmd = app.add_subcommand(
-      "slurm", "Submit a sharded ablate or drive as a Slurm job array and a merge job");
+      "slurm",
+      "Submit a sharded ablate, drive or dataset build as a Slurm job array and a merge job");
   auto args = std::make_shared<SlurmArgs>();
   cmd->add_option("CONFIG", args->config, "Experiment YAML")->required();
   cmd->add_option("--shards", args->spec.shards, "Number of shards N (array tasks 0..N-1)")
       ->required();
-  cmd->add_option("--command", args->spec.command, "Sharded subcommand: ablate (default) or drive");
+  cmd->add_option(
+      "--command", args->spec.command,
+      "Sharded subcommand: ablate (default), drive or dataset (dataset build, joined by "
+      "dataset merge)");
   cmd->add_option("--out", args->out,
                   "Folder of the shards (shard_I/), the batch files and logs (slurm/) and the "
                   "merged run (merged/); default runs/slurm_<config name>");
@@ -78,6 +82,7 @@ void setup(CLI::App& app, GlobalOptions& options) {
       "Examples:\n"
       "  orfield slurm configs/ablation/paper.yaml --shards 16 --time 02:00:00 --out runs/paper\n"
       "  orfield slurm configs/drive/paper.yaml --command drive --shards 8 --partition cpu\n"
+      "  orfield slurm kitti00_dataset.yaml --command dataset --shards 4 --out runs/ds\n"
       "  orfield slurm configs/ablation/demo.yaml --shards 4 --dry-run -- --frames 0:300:10\n"
       "  orfield slurm CONFIG --shards 16 --out runs/paper --tasks 3   # resubmit task 3\n"
       "Prints the array's and the merge's job ids; the merge runs only when every task succeeded.");

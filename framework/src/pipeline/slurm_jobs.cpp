@@ -70,6 +70,11 @@ void commonDirectives(std::ostream& os, const SlurmJobSpec& spec) {
   if (!spec.time_limit.empty()) os << "#SBATCH --time=" << spec.time_limit << "\n";
 }
 
+// The words after `orfield` that run one shard: training data is `dataset build`.
+std::string taskCommand(const std::string& command) {
+  return command == "dataset" ? "dataset build" : command;
+}
+
 std::string arrayScript(const SlurmJobSpec& spec, const fs::path& orfield, const fs::path& config,
                         const fs::path& out) {
   std::ostringstream os;
@@ -85,9 +90,10 @@ std::string arrayScript(const SlurmJobSpec& spec, const fs::path& orfield, const
   commonDirectives(os, spec);
   os << "set -euo pipefail\n"
      << "shard=${SLURM_ARRAY_TASK_ID:?not a Slurm array task}\n"
-     << "exec " << shellQuote(orfield.string()) << " " << spec.command << " "
+     << "exec " << shellQuote(orfield.string()) << " " << taskCommand(spec.command) << " "
      << shellQuote(config.string()) << " --shard \"${shard}/" << n << "\" --out "
-     << shellQuote((out / "shard_").string()) << "\"${shard}\" --no-progress --log-level warn";
+     << shellQuote((out / "shard_").string()) << "\"${shard}\""
+     << (spec.command == "dataset" ? "" : " --no-progress") << " --log-level warn";
   for (const auto& arg : spec.extra_args) os << " " << shellQuote(arg);
   os << "\n";
   return os.str();
@@ -103,7 +109,8 @@ std::string mergeScript(const SlurmJobSpec& spec, const fs::path& orfield, const
      << "#SBATCH --kill-on-invalid-dep=yes\n";
   commonDirectives(os, spec);
   os << "set -euo pipefail\n"
-     << "exec " << shellQuote(orfield.string()) << " merge";
+     << "exec " << shellQuote(orfield.string()) << " "
+     << (spec.command == "dataset" ? "dataset merge" : "merge");
   for (int i = 0; i < spec.shards; ++i) {
     os << " " << shellQuote((out / ("shard_" + std::to_string(i))).string());
   }
@@ -230,13 +237,9 @@ std::string shellQuote(const std::string& text) {
 }
 
 core::Status SlurmJobSpec::validate() const {
-  if (command == "dataset") {
-    return core::invalidArgument(
-        "--command dataset: `orfield dataset build` has no --shard yet and `orfield merge` does "
-        "not join dataset folders (issue 17); shard with --command ablate or drive");
-  }
-  if (command != "ablate" && command != "drive") {
-    return core::invalidArgument("--command '" + command + "': expected ablate or drive");
+  if (command != "ablate" && command != "drive" && command != "dataset") {
+    return core::invalidArgument("--command '" + command +
+                                 "': expected ablate, drive or dataset (dataset build)");
   }
   if (shards < 1) {
     return core::invalidArgument("--shards " + std::to_string(shards) + ": must be >= 1");

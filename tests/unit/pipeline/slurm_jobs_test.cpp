@@ -70,6 +70,24 @@ TEST(SlurmJobs, ArrayTaskRunsItsShardOfNIntoItsOwnFolder) {
   EXPECT_EQ(a.find("SLURM_ARRAY_TASK_COUNT"), std::string::npos) << a;
 }
 
+TEST(SlurmJobs, DatasetShardsRunDatasetBuildAndMergeWithDatasetMerge) {
+  const auto dir = tempDir("dataset");
+  auto s = spec(dir);
+  s.command = "dataset";
+  auto files = slurmBatchFiles(s);
+  ASSERT_TRUE(files.hasValue()) << files.status().message();
+  EXPECT_NE(
+      files->array_script.find("exec '/opt/orfield/bin/orfield' dataset build "
+                               "'/data/configs/paper.yaml' --shard \"${shard}/3\" --out '" +
+                               (dir / "out/shard_").string() + "'\"${shard}\" --log-level warn\n"),
+      std::string::npos)
+      << files->array_script;
+  EXPECT_NE(files->merge_script.find("exec '/opt/orfield/bin/orfield' dataset merge '" +
+                                     (dir / "out/shard_0").string() + "'"),
+            std::string::npos)
+      << files->merge_script;
+}
+
 TEST(SlurmJobs, MergeJoinsEveryShardFolderIntoMerged) {
   const auto dir = tempDir("merge");
   auto s = spec(dir);
@@ -105,9 +123,7 @@ TEST(SlurmJobs, RefusesBadSpecsNamingTheOption) {
   expectError(s, "--shards 0: must be >= 1");
   s = spec(dir);
   s.command = "simulate";
-  expectError(s, "--command 'simulate': expected ablate or drive");
-  s.command = "dataset";
-  expectError(s, "`orfield dataset build` has no --shard");
+  expectError(s, "--command 'simulate': expected ablate, drive or dataset");
   s = spec(dir);
   s.partition = "cpu\n#SBATCH --mem=1T";
   expectError(s, "--partition");

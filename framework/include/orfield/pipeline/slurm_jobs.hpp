@@ -1,7 +1,8 @@
 // Slurm jobs for a sharded run (`orfield slurm`, docs/running-at-scale.md): one job array whose
 // task I runs `orfield <command> CONFIG --shard I/N --out DIR/shard_I`, and one merge job,
 // submitted with an afterok dependency on the array, that runs `orfield merge DIR/shard_0 ...
-// --out DIR/merged`. The shard count N is written into the array script as a number (not taken
+// --out DIR/merged` (for training data: `orfield dataset build` shards and `orfield dataset
+// merge`). The shard count N is written into the array script as a number (not taken
 // from SLURM_ARRAY_TASK_COUNT), so tasks resubmitted alone (`tasks`, or `sbatch --array=I
 // array.sbatch`) still run shard I of N and resume their own folders. All paths in the scripts
 // are absolute.
@@ -17,7 +18,7 @@
 namespace orfield::pipeline {
 
 struct ORFIELD_API SlurmJobSpec {
-  std::string command = "ablate";  // ablate | drive (the subcommands with --shard and merge)
+  std::string command = "ablate";  // ablate | drive | dataset (dataset build + dataset merge)
   std::filesystem::path orfield;   // the orfield binary (made absolute)
   std::filesystem::path config;    // the experiment (made absolute)
   std::filesystem::path out_dir;   // shards in out_dir/shard_I, merged in out_dir/merged
