@@ -39,7 +39,8 @@
 // stage was not reached or its result is not available, e.g. a planner still running); method,
 // cycle_ms (scan arrival to the command), late and late_cycles (since the start), stop_reason
 // (set when the command was a stop) and last_error (this cycle's failure, empty when none). A
-// cycle without a frame (a timeout, an error of next()) is published with frame_index -1.
+// cycle without a frame (a timeout, an error of next(), the final stop) is published with
+// frame_index -1.
 // A failed publish() is logged, never fatal.
 //
 // The watchdog. A cycle has `deadline_ms` (default 100) from the return of next() to its
@@ -56,13 +57,18 @@
 //     meanwhile stay with the driver (its newest scan is read next; the skipped ones are the
 //     dropped scans above). A good cycle afterwards sends its path again.
 // While stopped, every further late/failed cycle and every timeout sends a stop again (a stop
-// stream is safe to repeat); the log names each new reason once.
+// stream is safe to repeat). The log says why at warn level when the car stops, repeated stops
+// at debug level, and "planning again" when a path goes out after a stop; every stop's reason is
+// in its record and CycleReport::stop_reason.
 //
 // Signals. The CLI turns SIGINT/SIGTERM into `stop` (an atomic flag). serve checks it after each
 // next() and while it waits for the compute; it then abandons the cycle (its result is never
 // sent), sends a final stop (reason "stopped by signal"), publishes it, writes the summary and
 // returns; the CLI exits 130. A planner that never returns keeps the process until it does (the
-// final stop has been sent by then); a second signal makes the CLI exit 130 at once.
+// final stop has been sent by then); a second signal makes the CLI exit 130 at once. A driver
+// must leave SIGINT/SIGTERM to the CLI (roscpp: ros::init with ros::init_options::
+// NoSigintHandler), and a next() that blocks must return within its timeout, or the request is
+// seen only when the next scan arrives.
 //
 // The record. The run folder gets config.yaml and run.json (as the other runners), serve.jsonl
 // (one JSON object per cycle, appended and flushed as each cycle ends: see ServeCycleRecord in
