@@ -7,6 +7,7 @@
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/pipeline/synthetic_scene.hpp"
 #include "orfield/plan/field_energy.hpp"
+#include "orfield/plan/synthetic_fields.hpp"
 #include "orfield/plugin/driver.hpp"
 #include "orfield/plugin/field_source.hpp"
 #include "orfield/plugin/planner.hpp"
@@ -87,9 +88,11 @@ void checkStraightPath(const plugin::PlanResult& r, const core::OrField& field, 
   for (const auto& p : pts) near = near && std::abs(p.y()) < 4.5;
   c.add("the path stays within 4.5 m of the road's centre", near, "a point leaves |y| < 4.5 m");
   const double energy = plan::FieldEnergy(field).path(r.path);
-  c.add("debug.energy is the field energy along the path (plan::FieldEnergy(field).path(path))",
-        std::abs(r.debug.energy - energy) <= 1e-6,
-        "reported " + std::to_string(r.debug.energy) + ", computed " + std::to_string(energy));
+  c.add(
+      "debug.energy is the field energy along the path (plan::FieldEnergy(field).path(path)), "
+      "or NaN (no energy claimed)",
+      std::isnan(r.debug.energy) || std::abs(r.debug.energy - energy) <= 1e-6,
+      "reported " + std::to_string(r.debug.energy) + ", computed " + std::to_string(energy));
 }
 
 void checkBadFields(plugin::Planner& planner, const core::Observation& obs,
@@ -110,7 +113,7 @@ void checkBadFields(plugin::Planner& planner, const core::Observation& obs,
 
 void checkPlanner(plugin::Planner& planner, Checks& c) {
   const core::Observation obs = straightRoadObservation(kGrid);
-  const core::OrField field = core::OrField::uniform(obs.geometry, {1.f, 0.f});
+  const core::OrField field = plan::straightCorridorField(obs.geometry);
   plugin::PlanResult a, b;
   const Status st = planner.plan(requestOn(obs, field, 2000.0), &a);
   if (!c.add("plans on the straight road", st.isOk(), st.toString())) return;
@@ -173,6 +176,34 @@ void checkDriver(plugin::Driver& driver, int max_frames, Checks& c) {
         pub.code() != core::StatusCode::kInternal, pub.toString());
 }
 
+// A wrapper's required `source:` (field sources) or `base:` (planners) defaults to a bundled
+// plugin of its kind; ids resolve to a plugin of that type created with its defaults.
+void resolveWrapped(plugin::PluginHost& host, const plugin::PluginInfo& info,
+                    plugin::PluginContext* ctx) {
+  const bool field = info.kind == plugin::PluginKind::kFieldSource;
+  const char* key = field ? "source" : "base";
+  const config::ParamSpec* spec = info.schema ? info.schema->find(key) : nullptr;
+  if (spec == nullptr || info.kind == plugin::PluginKind::kDriver) return;
+  if (!ctx->params[key]) ctx->params[key] = field ? "nearest" : "field_bezier";
+  auto defaults = [&host](const std::string& type) {
+    plugin::PluginContext c;
+    c.id = c.type = type;
+    auto found = host.find(type);
+    c.params = found && found.value()->schema ? found.value()->schema->defaults()
+                                              : YAML::Node(YAML::NodeType::Map);
+    return c;
+  };
+  ctx->field_source =
+      [&host,
+       defaults](const std::string& type) -> core::Expected<std::shared_ptr<plugin::FieldSource>> {
+    return host.createFieldSource(type, defaults(type));
+  };
+  ctx->planner = [&host, defaults](
+                     const std::string& type) -> core::Expected<std::shared_ptr<plugin::Planner>> {
+    return host.createPlanner(type, defaults(type));
+  };
+}
+
 plugin::PluginContext contextFor(const plugin::PluginInfo& info, const std::string& type,
                                  const PluginCheckOptions& options) {
   plugin::PluginContext ctx;
@@ -226,7 +257,8 @@ core::Expected<PluginCheckReport> checkPlugin(plugin::PluginHost& host, const st
   report.type = type;
   report.kind = info.kind;
   Checks c{&report.checks};
-  const plugin::PluginContext ctx = contextFor(info, type, options);
+  plugin::PluginContext ctx = contextFor(info, type, options);
+  resolveWrapped(host, info, &ctx);
   if (info.schema) {
     const auto issues = info.schema->validate(ctx.params, "<defaults>", type, true);
     c.add("its defaults (and the given parameters) pass its own schema", issues.empty(),

@@ -3,14 +3,17 @@
 // the bundled ones are (tests/conformance/ runs the full battery in-tree). Per kind:
 // * field source: a valid forward field on the synthetic straight road (pipeline/synthetic_scene),
 //   on the observation's grid, the same field twice, another grid followed or refused naming both;
-// * planner: a path from the ego along the road (ends > 15 m ahead, stays within 4.5 m of its
-//   centre), debug.energy = plan::FieldEnergy(field).path(path), the same seed gives the same
+// * planner (on plan::straightCorridorField): a path from the ego along the road (ends > 15 m
+//   ahead, stays within 4.5 m of its centre), debug.energy = plan::FieldEnergy(field).path(path)
+//   or NaN (no energy claimed), the same seed gives the same
 //   path, the time budget respected (3 ms + 50 ms slack), empty/NaN/zero fields answered with a
 //   Status (never kInternal, never a throw);
 // * driver: frames with finite poses and non-decreasing stamps, then kEndOfData (within
 //   `max_frames`), a null frame refused, the optional seek(0) replays the first frame, the
 //   optional publish() answers.
-// The plugin is created with its schema's defaults merged under `params`.
+// The plugin is created with its schema's defaults merged under `params`. A wrapper's `source:`
+// (field sources) or `base:` (planners) names a plugin type, created with its defaults (unset:
+// nearest, field_bezier).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
