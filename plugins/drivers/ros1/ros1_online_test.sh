@@ -28,7 +28,8 @@ skip() {
 }
 command -v rosmaster >/dev/null 2>&1 || skip "rosmaster not found (ros-core; scripts/install-deps.sh)"
 command -v python3 >/dev/null 2>&1 || skip "python3 not found"
-"$cli" serve --help >/dev/null 2>&1 || skip "this orfield has no serve subcommand"
+help=$("$cli" --help 2>&1) || { echo "FAIL: $cli --help exited non-zero: $help"; exit 1; }
+grep -qE '^ +serve ' <<<"$help" || skip "this orfield has no serve subcommand"
 
 tmp=$(mktemp -d /tmp/orfield_ros1_online.XXXXXX)
 pids=()
