@@ -11,6 +11,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -22,6 +23,12 @@
 
 namespace orfield::ros1 {
 namespace {
+
+std::string stampText(const Stamp& s) {
+  std::string nsec = std::to_string(s.nsec);
+  return std::to_string(s.sec) + "." + std::string(9 - std::min<std::size_t>(9, nsec.size()), '0') +
+         nsec;
+}
 
 // ros::init once per process (a second driver joins with the same node).
 std::string initRos(const OnlineOptions& o) {
@@ -113,7 +120,8 @@ struct OnlineNode::Impl {
     if (s.odometry_topic.empty()) {
       std::string why;
       if (!tf->canTransform(s.map_frame, lidar, t, ros::Duration(o.pose_timeout_s), &why))
-        return "no pose " + s.map_frame + " <- " + lidar + " at the scan's stamp: " + why;
+        return "no pose " + s.map_frame + " <- " + lidar + " for the scan stamped " +
+               stampText(scan.stamp) + ": " + why;
       return lookupTf(*tf, s.map_frame, lidar, t, out);
     }
     std::unique_lock<std::mutex> lock(mutex);
@@ -122,7 +130,9 @@ struct OnlineNode::Impl {
     std::string err = interpolatePose(odometry, scan.stamp_s, s.pose_tolerance_s, out);
     const std::string child = odometry_child;
     lock.unlock();
-    if (!err.empty()) return s.odometry_topic + ": " + err;
+    if (!err.empty()) {
+      return s.odometry_topic + " for the scan stamped " + stampText(scan.stamp) + ": " + err;
+    }
     Eigen::Isometry3d base_lidar;
     err = lookupTf(*tf, child, lidar, ros::Time(0), &base_lidar);
     if (!err.empty()) return err;

@@ -222,13 +222,18 @@ Status Ros1Driver::nextLive(core::Frame* frame) {
   frame->index = in.received - 1;
   frame->stamp_s = in.scan.stamp_s;
   frame->pose = in.pose;
-  last_pose_ = in.pose;
-  last_stamp_ = in.scan.stamp;
-  last_frame_id_ = in.scan.frame_id;
+  const Stamp stamp = in.scan.stamp;
+  const std::string frame_id = in.scan.frame_id;
   frame->cloud = toCloud(std::move(in.scan));
   frame->ground_truth.reset();
   frame->drive.reset();
-  return checkJump(frame->pose, frame->index);
+  ORFIELD_RETURN_IF_ERROR(checkJump(frame->pose, frame->index));
+  // Only an accepted scan moves the frame commands and markers are published in (serve plans and
+  // re-sends in the ego frame of its last good frame).
+  last_pose_ = frame->pose;
+  last_stamp_ = stamp;
+  last_frame_id_ = frame_id;
+  return Status::ok();
 }
 
 }  // namespace orfield::ros1

@@ -132,18 +132,23 @@ fi
 # every cycle that planned in time (outcome "path") got its path to the vehicle.
 python3 - "$tmp/stamps.txt" "$tmp/run/serve.jsonl" <<'PY' || fail "serve's record and what the vehicle saw disagree"
 import json, sys
-scans = [(float(t), a == "1") for t, a in (line.split() for line in open(sys.argv[1]))]
+scans = [(t, a == "1") for t, a in (line.split() for line in open(sys.argv[1]))]
 recs = [json.loads(line) for line in open(sys.argv[2])]
 frames = [r for r in recs if r["frame"] >= 0]
-t0, t1 = scans[0][0], scans[-1][0]
+t0, t1 = float(scans[0][0]), float(scans[-1][0])
 inside = [r for r in frames if t0 - 2e-3 <= r["stamp_s"] <= t1 + 2e-3]
 after = [r for r in frames if r["stamp_s"] > t1 + 2e-3][:1]  # a gap at the end shows here
 dropped = sum(r["dropped"] for r in inside + after)
-missing, planned = 0, 0
-for t, answered in scans:
+missing, planned, no_pose = 0, 0, 0
+for text, answered in scans:
+    t = float(text)
     rs = [r for r in inside if abs(r["stamp_s"] - t) < 2e-3]
     if not rs:
-        missing += 1
+        # consumed but its pose was not there in time: a timeout naming the scan's stamp
+        if any(text in r["error"] for r in recs):
+            no_pose += 1
+        else:
+            missing += 1
         continue
     if any(r["outcome"] == "path" for r in rs):
         planned += 1
@@ -152,7 +157,7 @@ for t, answered in scans:
 if missing > dropped:
     sys.exit(f"{missing} scans never became a cycle but serve counts only {dropped} dropped")
 print(f"accounting: {len(scans)} scans, {planned} planned in time (every path arrived), "
-      f"{len(scans) - planned - missing} late/failed cycles, {missing} dropped by serve "
-      f"(counted: {dropped})")
+      f"{len(scans) - planned - missing - no_pose} late/failed cycles, {no_pose} without a pose "
+      f"in time, {missing} dropped by serve (counted: {dropped})")
 PY
 echo "PASS"
