@@ -44,6 +44,26 @@ TEST(TemplateDriver, StreamsAStraightDriveThenEndOfData) {
   EXPECT_EQ(driver->next(&end).code(), orfield::core::StatusCode::kEndOfData);
 }
 
+TEST(TemplateDriver, SeekGivesTheFrameASequentialReadGives) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  YAML::Node params;
+  params["frames"] = 5;
+  auto driver = loadDriver(host, params);
+  ASSERT_TRUE(driver);
+  std::vector<orfield::core::Frame> sequential(5);
+  for (auto& f : sequential) ASSERT_TRUE(driver->next(&f).isOk());
+  ASSERT_TRUE(driver->seek(3).isOk());
+  orfield::core::Frame third;
+  ASSERT_TRUE(driver->next(&third).isOk());
+  EXPECT_EQ(third.index, sequential[3].index);
+  EXPECT_TRUE(third.pose.isApprox(sequential[3].pose));
+  EXPECT_EQ(third.stamp_s, sequential[3].stamp_s);
+  ASSERT_TRUE(driver->seek(5).isOk());
+  EXPECT_EQ(driver->next(&third).code(), orfield::core::StatusCode::kEndOfData);
+  EXPECT_EQ(driver->seek(-1).code(), orfield::core::StatusCode::kInvalidArgument);
+  EXPECT_TRUE(driver->publish(orfield::plugin::CycleReport{}).isOk());
+}
+
 TEST(TemplateDriver, RefusesANullFrame) {
   orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
   auto driver = loadDriver(host);

@@ -17,6 +17,16 @@ echo "== install orfield to $prefix"
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || { cat "$work/install.log"; exit 1; }
 [ -f "$prefix/lib/cmake/orfield/orfieldConfig.cmake" ] || fail "no orfieldConfig.cmake installed"
 [ -x "$prefix/bin/orfield" ] || fail "no orfield CLI installed"
+echo "== the installed CLI's help examples name plugins it has"
+for sub in "" "plugins" "plugins info" "plugins check"; do
+  # shellcheck disable=SC2086
+  "$prefix/bin/orfield" $sub --help
+done | grep -E '^  orfield plugins (info|check) [a-z_]+' | awk '{print $4}' | sort -u >"$work/examples"
+[ -s "$work/examples" ] || fail "no plugins info/check example in the installed CLI's help"
+while read -r type; do
+  ORFIELD_PLUGIN_PATH= "$prefix/bin/orfield" plugins info "$type" >/dev/null \
+    || fail "the installed CLI's help names plugin '$type', which is not installed"
+done <"$work/examples"
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 
