@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 
 #include "bag_writer.hpp"
+#include "orfield/io/kitti_sequence.hpp"
 #include "orfield/io/kitti_sequence_reader.hpp"
 #include "orfield/log/logging.hpp"
 #include "orfield/plugin/plugin_host.hpp"
@@ -191,6 +193,29 @@ TEST(Ros1BagMode, APoseJumpRejectsItsScanNamingTheJumpAndThenGoesOn) {
   // Back on the track: a jump again (20 m back), then normal frames.
   EXPECT_EQ(d.next(&f).code(), core::StatusCode::kFailedPrecondition);
   EXPECT_TRUE(d.next(&f).isOk());
+}
+
+TEST(Ros1BagMode, ARouteFileReplacesTheBagsRoute) {
+  const fs::path bag = writeBag("route.bag", BagWriterOptions{});
+  core::Path route;
+  route.points = {{0.0, 0.0}, {5.0, 1.0}, {10.0, 3.0}};
+  const fs::path file = sequence().root / "route_guidance.txt";
+  std::ofstream(file) << io::formatGuidance(route);
+  YAML::Node p;
+  p["bag"] = bag.string();
+  p["route_file"] = file.string();
+  Loaded l = load(p);
+  ASSERT_TRUE(l.driver.hasValue()) << l.driver.status().toString();
+  core::Frame f;
+  ASSERT_TRUE(l.driver.value()->next(&f).isOk());
+  ASSERT_TRUE(f.route);
+  ASSERT_EQ(f.route->points.size(), 3u);
+  EXPECT_NEAR(f.route->points[2].y(), 3.0, 1e-9);
+  p["route_file"] = (sequence().root / "missing_route.txt").string();
+  Loaded bad = load(p);
+  ASSERT_FALSE(bad.driver.hasValue());
+  EXPECT_NE(bad.driver.status().message().find("missing_route.txt"), std::string::npos)
+      << bad.driver.status().toString();
 }
 
 TEST(Ros1BagMode, AMissingBagFailsConfigureNamingTheFile) {
