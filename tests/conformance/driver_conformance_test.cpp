@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "conformance_util.hpp"
 #include "orfield/plugin/driver.hpp"
@@ -48,6 +49,23 @@ const fs::path& datasetRoot() {
   return dataset.root;
 }
 
+// Drivers with a `bag:` parameter (ros1) get that sequence as a rosbag, written by the
+// orfield-bag converter of the build (<build>/bin; the test itself links no ROS).
+fs::path datasetBag() {
+  static const fs::path bag = [] {
+    const fs::path out = datasetRoot() / "00.bag";
+    const fs::path tool =
+        fs::path(ORFIELD_PLUGIN_BUILD_DIR).parent_path().parent_path().parent_path() / "bin" /
+        "orfield-bag";  // <build>/lib/orfield/plugins -> <build>/bin
+    const std::string cmd = "'" + tool.string() + "' write '" +
+                            (datasetRoot() / "sequences" / "00").string() + "' '" + out.string() +
+                            "' > /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return out;
+  }();
+  return bag;
+}
+
 class DriverConformance : public ::testing::TestWithParam<std::string> {
  protected:
   plugin::PluginContext context() {
@@ -56,6 +74,7 @@ class DriverConformance : public ::testing::TestWithParam<std::string> {
     for (const config::ParamSpec& p : i.schema->params) {
       if (p.name == "frames" || p.name == "max_frames") ctx.params[p.name] = kFrames;
       if (p.name == "root") ctx.params["root"] = datasetRoot().string();
+      if (p.name == "bag") ctx.params["bag"] = datasetBag().string();
     }
     return ctx;
   }
