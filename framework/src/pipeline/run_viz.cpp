@@ -195,6 +195,9 @@ void RunViz::drawPlanPanel(const std::string& tag, const core::Observation& obs,
   drawContext(&canvas, obs, truth, &text.legend);
   // The plan again on top, so the context lines never hide it.
   eval::drawEgoPathOutlined(&canvas, result.path, options.path_colour, kBlack, 4);
+  // The ego (forward = the panel's +y) on top of everything.
+  eval::drawMapArrow(&canvas.image, canvas.view, {0.0, 0.0}, M_PI / 2, kBlack, 26, 6);
+  eval::drawMapArrow(&canvas.image, canvas.view, {0.0, 0.0}, M_PI / 2, {255, 255, 0}, 24, 3);
   text.legend.push_back({method + " plan", options.path_colour, eval::LineStyle::kOutlined});
   if (!result.debug.tree.empty())
     text.legend.push_back({"tree", kWhite, eval::LineStyle::kOutlined});
