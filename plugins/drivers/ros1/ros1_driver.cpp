@@ -9,6 +9,7 @@
 #include "cycle_messages.hpp"
 #include "online_node.hpp"
 #include "orfield/io/kitti_sequence.hpp"
+#include "orfield/plugin/frame_access.hpp"
 #include "orfield/plugin/register.hpp"
 #include "ros1_params.hpp"
 
@@ -177,6 +178,15 @@ Status Ros1Driver::nextFromBag(core::Frame* frame) {
   std::string err;
   const auto pose = bag_->pose(i, &err);
   if (!pose) return core::notFound("ros1: " + err);
+  if (plugin::isPoseOnlyRequest(*frame)) {  // plugin/frame_access.hpp: no scan, no ground truth
+    *frame = core::Frame{};
+    frame->sequence = params_.sequence;
+    frame->index = static_cast<std::int64_t>(i);
+    frame->stamp_s = bag_->stamps()[i];
+    frame->pose = *pose;
+    frame->route = file_route_ ? file_route_ : bag_route_;
+    return checkJump(frame->pose, frame->index);
+  }
   Scan scan;
   err = bag_->read(i, &scan);
   if (!err.empty()) return core::parseError("ros1: " + err);

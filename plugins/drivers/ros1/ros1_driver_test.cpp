@@ -12,6 +12,7 @@
 #include "orfield/io/kitti_sequence.hpp"
 #include "orfield/io/kitti_sequence_reader.hpp"
 #include "orfield/log/logging.hpp"
+#include "orfield/plugin/frame_access.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 #include "orfield/sim/recorder.hpp"
 
@@ -172,6 +173,17 @@ TEST(Ros1BagMode, SeekReadsTheFrameASequentialReadGives) {
   ASSERT_TRUE(d.next(&f).isOk());
   EXPECT_EQ(f.index, 3);
   EXPECT_TRUE(f.pose.isApprox(sequence().seq->poses()[3], 1e-9));
+  core::Frame pose_only;
+  plugin::requestPoseOnly(&pose_only);
+  ASSERT_TRUE(d.seek(2).isOk());
+  ASSERT_TRUE(d.next(&pose_only).isOk());
+  EXPECT_EQ(pose_only.index, 2);
+  EXPECT_TRUE(pose_only.cloud.empty());
+  EXPECT_FALSE(pose_only.ground_truth.has_value());
+  EXPECT_TRUE(pose_only.pose.isApprox(sequence().seq->poses()[2], 1e-9));
+  ASSERT_TRUE(d.next(&f).isOk());  // the whole frame after a pose-only one
+  EXPECT_EQ(f.index, 3);
+  EXPECT_EQ(f.cloud.size(), sequence().seq->readScan(3)->size());
   ASSERT_TRUE(d.seek(99).isOk());
   EXPECT_EQ(d.next(&f).code(), core::StatusCode::kEndOfData);
   EXPECT_EQ(d.seek(-1).code(), core::StatusCode::kInvalidArgument);
