@@ -51,7 +51,7 @@ class DeepField : public orfield::plugin::FieldSource {
     auto model = orfield::learn::FieldModel::load(file);
     if (!model) return model.status().withContext("deep: model");
     model_ = std::make_unique<orfield::learn::FieldModel>(std::move(*model));
-    return Status::ok();
+    return warmUp();
   }
 
   Status compute(const orfield::core::Observation& obs, orfield::core::OrField* field) override {
@@ -75,6 +75,17 @@ class DeepField : public orfield::plugin::FieldSource {
   }
 
  private:
+  // One forward on zeros: LibTorch allocates its buffers and picks its kernels on the first call,
+  // which would otherwise make the first frame several times slower than the others (in
+  // `orfield serve`, a first cycle past the deadline).
+  Status warmUp() const {
+    const auto& c = model_->card();
+    const std::vector<float> zeros(
+        static_cast<std::size_t>(c.network.inputChannels()) * c.rows * c.cols, 0.f);
+    auto out = model_->predictOffset(zeros, params_.threads);
+    return out ? Status::ok() : out.status().withContext("deep: warm-up");
+  }
+
   Params params_;
   std::unique_ptr<orfield::learn::FieldModel> model_;
 };
