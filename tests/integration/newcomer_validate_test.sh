@@ -67,6 +67,20 @@ YAML
     out=$("$cli" config validate configs/sim/european.yaml 2>&1) || { echo "$out"; fail "a shipped sim config must validate"; }
     expect "$out" "configs/sim/european.yaml: OK (a sim config"
     expect "$out" "orfield simulate configs/sim/european.yaml"
+    # orfield drive's scenes are sim configs too.
+    cat >"$tmp/drive.yaml" <<YAML
+driver: {plugin: sim, closed_loop: true}
+fields:
+  Ne: {plugin: nearest}
+planners:
+  Bez: {plugin: field_bezier}
+drive:
+  scenes:
+    - {id: bad, sim: bad_sim.yaml}
+YAML
+    validate_fails "$tmp/drive.yaml"
+    expect "$out" "drive.yaml:8:"
+    expect "$out" "drive.scenes[0].sim: not a valid sim config"
     validate_fails "$tmp/bad_sim.yaml"
     expect "$out" "a sim config"
     expect "$out" "size_m"

@@ -97,6 +97,27 @@ void checkReference(const Block& b, const config::Experiment& e, const std::stri
   }
 }
 
+// `drive.scenes[i].sim` (orfield drive): each loads as a sim config (the loader checked that the
+// file exists and stored it absolute).
+void checkDriveScenes(const config::Experiment& e, std::vector<ValidationIssue>* issues) {
+  const YAML::Node scenes = e.drive ? e.drive["scenes"] : YAML::Node();
+  if (!scenes || !scenes.IsSequence()) return;
+  auto root = config::loadYamlFile(e.file);
+  const std::string file = e.file.string();
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const YAML::Node sim = scenes[i]["sim"];
+    if (!sim || !sim.IsScalar() || !fs::exists(sim.Scalar())) continue;
+    auto loaded = sim::loadSimConfig(sim.Scalar());
+    if (loaded) continue;
+    YAML::Node at;
+    if (root && root->IsMap() && (*root)["drive"] && (*root)["drive"]["scenes"])
+      at = (*root)["drive"]["scenes"][i]["sim"];
+    issues->push_back({at ? config::locationOf(at, file) : file,
+                       "drive.scenes[" + std::to_string(i) + "].sim",
+                       "not a valid sim config: " + loaded.status().message()});
+  }
+}
+
 // "fields.X (file:l:c): message" (PluginSet's context) as an issue.
 ValidationIssue issueOf(const std::string& message, const std::string& fallback_path) {
   for (const char* prefix : {"fields.", "planners."}) {
@@ -150,6 +171,7 @@ std::vector<ValidationIssue> checkReferencedFiles(const config::Experiment& expe
     checkSimConfig(b, file, &issues);
     checkReference(b, experiment, file, &issues);
   }
+  checkDriveScenes(experiment, &issues);
   return issues;
 }
 
