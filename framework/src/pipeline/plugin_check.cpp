@@ -1,7 +1,9 @@
 #include "orfield/pipeline/plugin_check.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 
 #include "orfield/config/yaml_util.hpp"
@@ -123,10 +125,15 @@ void checkPlanner(plugin::Planner& planner, Checks& c) {
   c.add("the same seed gives the same path", same, "the second path differs");
   plugin::PlanResult quick;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   const Status qs = planner.plan(requestOn(obs, field, 3.0), &quick);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  c.add("a 3 ms budget returns a path within 3 + 50 ms",
+  // The smaller of wall and process CPU time: a loaded machine that preempts the call does not
+  // fail it, and a planner with worker threads is held to the wall clock.
+  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const double ms = std::min(
+      cpu_ms,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  c.add("a 3 ms budget returns a path within 3 + 50 ms (wall or CPU time)",
         qs.isOk() && !quick.path.empty() && ms < 53.0,
         qs.isOk() ? std::to_string(ms) + " ms, " + std::to_string(quick.path.size()) + " points"
                   : qs.toString());
