@@ -11,7 +11,8 @@ namespace orfield::cli {
 namespace {
 
 void setup(CLI::App& app, GlobalOptions& options) {
-  auto* run = app.add_subcommand("run", "Dry-run an experiment: create every plugin, plan each pair once");
+  auto* run =
+      app.add_subcommand("run", "Dry-run an experiment: create every plugin, plan each pair once");
   auto file = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("runs");
   run->add_option("CONFIG", *file, "Experiment YAML")->required();
