@@ -5,6 +5,12 @@
 # that includes a ROS header is C++17, in the static library orfield_ros1_bridge, whose headers
 # carry no ROS type. Debian's rosbag/bag.h includes the ROS 2 era pluginlib (nested include
 # folders), found below.
+option(ORFIELD_WITH_ROS1 "Build the ros1 driver when ROS 1 is found (OFF: as on a machine without it)"
+       ON)
+if(NOT ORFIELD_WITH_ROS1)
+  message(STATUS "ros1 driver skipped: ORFIELD_WITH_ROS1 is OFF")
+  return()
+endif()
 set(_ros1_headers ros/ros.h rosbag/bag.h tf2_ros/transform_listener.h sensor_msgs/PointCloud2.h
     nav_msgs/Path.h nav_msgs/Odometry.h nav_msgs/OccupancyGrid.h visualization_msgs/MarkerArray.h
     std_msgs/String.h tf2_msgs/TFMessage.h)
