@@ -77,10 +77,10 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
     const std::string key = kv.first.as<std::string>();
     if (key != "type" && key != "default" && key != "required" && key != "min" && key != "max" &&
         key != "enum" && key != "description" && key != "items" && key != "parameters" &&
-        key != "open" && key != "path") {
+        key != "open" && key != "path" && key != "sets") {
       return bad("unknown schema key '" + key +
                  "' (allowed: type, default, required, min, max, enum, description, items, "
-                 "parameters, open, path)");
+                 "parameters, open, path, sets)");
     }
   }
   if (!node["type"]) return bad("missing 'type'");
@@ -114,6 +114,8 @@ Expected<ParamSpec> parseSpec(const std::string& name, const YAML::Node& node,
   }
   if (spec.type == ParamType::kList && !node["items"]) return bad("a list needs 'items'");
   if (spec.path && spec.type != ParamType::kString) return bad("'path: true' needs type string");
+  // `sets` (param_sets.hpp) is read from the top level of the schema text, where it is checked.
+  if (node["sets"] && path.find('.') != std::string::npos) return bad("'sets' only at top level");
   if (node["parameters"]) {
     if (spec.type != ParamType::kMap) return bad("'parameters' is only allowed for type map");
     auto nested = parseParameters(node["parameters"], origin, path);
@@ -205,13 +207,15 @@ Expected<std::shared_ptr<const ParamSchema>> ParamSchema::parse(const std::strin
   if (!doc) return doc.status();
   if (doc->IsNull()) return std::shared_ptr<const ParamSchema>(std::make_shared<ParamSchema>());
   if (!doc->IsMap()) return core::invalidArgument(origin + ": a schema must be a map");
-  for (const auto& kv : *doc) {
-    if (kv.first.as<std::string>() != "parameters") {
-      return core::invalidArgument(origin + ": unknown top-level schema key '" +
-                                   kv.first.as<std::string>() + "' (only 'parameters')");
-    }
-  }
+  // A key that is not a scalar (e.g. `? [a, b]`) throws on as<std::string>() here too (found by
+  // fuzz_param_schema): inside the try.
   try {
+    for (const auto& kv : *doc) {
+      if (kv.first.as<std::string>() != "parameters") {
+        return core::invalidArgument(origin + ": unknown top-level schema key '" +
+                                     kv.first.as<std::string>() + "' (only 'parameters')");
+      }
+    }
     return parseParameters((*doc)["parameters"], origin, "");
   } catch (const YAML::Exception& e) {
     return core::invalidArgument(origin + ": malformed schema: " + e.what());

@@ -5,7 +5,9 @@
 
 namespace orfield::sim {
 
-core::Expected<SimConfig> simConfigFromYaml(const YAML::Node& root, const std::string& origin) {
+namespace {
+
+core::Expected<SimConfig> simConfigFrom(const YAML::Node& root, const std::string& origin) {
   SimConfig c;
   if (!root || !root.IsMap()) return core::parseError(origin + ": a sim config must be a YAML map");
   for (const auto& kv : root) {
@@ -61,6 +63,18 @@ core::Expected<SimConfig> simConfigFromYaml(const YAML::Node& root, const std::s
                                  "' must be a folder name like 00");
   }
   return c;
+}
+
+}  // namespace
+
+core::Expected<SimConfig> simConfigFromYaml(const YAML::Node& root, const std::string& origin) {
+  // yaml-cpp throws on a node of the wrong shape (a key that is not a scalar, a map where a
+  // string is read; found by fuzz_sim_config): a parse error naming the file, not an abort.
+  try {
+    return simConfigFrom(root, origin);
+  } catch (const YAML::Exception& e) {
+    return core::parseError(origin + ": " + e.what());
+  }
 }
 
 core::Expected<SimConfig> loadSimConfig(const std::filesystem::path& file) {

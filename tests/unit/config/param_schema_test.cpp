@@ -99,5 +99,14 @@ TEST(ParamSchema, MalformedSchemasAreRejectedWithTheirOrigin) {
   }
 }
 
+// Found by fuzz/fuzz_param_schema (fuzz/corpus/param_schema/crash_top_level_key_not_a_scalar):
+// a top-level key that is not a scalar is an error naming the schema, not an uncaught
+// YAML::TypedBadConversion.
+TEST(ParamSchema, ATopLevelKeyThatIsNotAScalarIsAnErrorNamingTheSchema) {
+  const auto s = ParamSchema::parse("? [a, b]\n: 1\nparameters: {}\n", "lib.so schema");
+  ASSERT_FALSE(s.hasValue());
+  EXPECT_NE(s.status().message().find("lib.so schema"), std::string::npos) << s.status().message();
+}
+
 }  // namespace
 }  // namespace orfield::config

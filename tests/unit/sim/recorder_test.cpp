@@ -74,6 +74,16 @@ TEST(SimConfig, RejectsBadValuesNamingFileAndKey) {
   EXPECT_NE(c.status().message().find("unknown key 'lidars'"), std::string::npos);
 }
 
+// Found by fuzz/fuzz_sim_config (fuzz/corpus/sim_config/crash_key_not_a_scalar): keys and
+// values of the wrong YAML shape are errors naming the file, not an uncaught yaml-cpp exception.
+TEST(SimConfig, AKeyOrValueOfTheWrongYamlShapeIsAnErrorNamingTheFile) {
+  for (const char* text : {"? [a, b]\n: 1\n", "sequence: {a: 1}\n", "town: {? [x]: 1}\n"}) {
+    auto r = simConfigFromYaml(YAML::Load(text), "w.yaml");
+    ASSERT_FALSE(r.hasValue()) << text;
+    EXPECT_NE(r.status().message().find("w.yaml"), std::string::npos) << r.status().message();
+  }
+}
+
 TEST(SimConfig, ShippedConfigsLoad) {
   for (const char* name : {"european.yaml", "suburban.yaml", "suburban_kitti.yaml"}) {
     auto cfg = loadSimConfig(std::filesystem::path(ORFIELD_SOURCE_DIR) / "configs/sim" / name);
