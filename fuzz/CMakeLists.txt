@@ -46,8 +46,12 @@ target_link_libraries(orfield_fuzz_parsers PUBLIC Eigen3::Eigen Boost::headers s
                       yaml-cpp nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
                       EXPAT::EXPAT ZLIB::ZLIB BZip2::BZip2 Threads::Threads embree)
 target_compile_definitions(orfield_fuzz_parsers PUBLIC BOOST_DLL_USE_STD_FS)
+# vptr off: libstdc++'s std::system_category() is an object of a type internal to libstdc++.so,
+# which the vptr check cannot relate to std::error_category and reports as a bad member call
+# (found by fuzz_osm_pbf on a PBF that makes libosmium throw std::system_error). The asan preset
+# leaves vptr out too (docs/reliability.md).
 target_compile_options(orfield_fuzz_parsers PUBLIC -fsanitize=fuzzer-no-link,${_san}
-                       -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+                       -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
 set(ORFIELD_FUZZ_TARGETS velodyne_bin labels poses calib times guidance gps_csv osm_xml osm_pbf
     sim_config sample_header model_card param_schema)
