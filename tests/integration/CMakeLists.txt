@@ -91,3 +91,8 @@ add_test(NAME report.html_opens_in_headless_chromium_with_every_picture
 set_tests_properties(report.html_opens_in_headless_chromium_with_every_picture PROPERTIES
                      LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
                      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+# Issue 15 item 2: a run folder records what a planner profile sets and the ablate selection.
+add_test(NAME cli.run_folder_records_profiles_and_selection
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run_folder_profile_test.sh" "${_cli}")
+set_tests_properties(cli.run_folder_records_profiles_and_selection PROPERTIES LABELS integration
+                     TIMEOUT 300 WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")

@@ -4,6 +4,7 @@
 #include <regex>
 #include <set>
 
+#include "orfield/config/param_sets.hpp"
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/log/logging.hpp"
 #include "orfield/observe/observer.hpp"
@@ -186,6 +187,7 @@ class Loader {
     auto user_issues = info->schema->validate(user, f(), path, false);
     issues_.insert(issues_.end(), user_issues.begin(), user_issues.end());
     spec.params = deepMerge(info->schema->defaults(), user);
+    applySets(*info, user, path, spec.params);
     resolvePaths(*info->schema, spec.params);
     for (const config::ParamSpec& p : info->schema->params) {
       if (p.required && !spec.params[p.name]) {
@@ -193,6 +195,19 @@ class Loader {
       }
     }
     return spec;
+  }
+
+  // What the chosen profile-like values set (the schema's `sets:`, param_sets.hpp), so that the
+  // effective parameters are the ones that run.
+  void applySets(const plugin::PluginInfo& info, const YAML::Node& user, const std::string& path,
+                 YAML::Node& params) {
+    auto sets = parseParamSets(info.schema_yaml, *info.schema, info.type + " schema");
+    if (!sets) {
+      issues_.push_back({f(), path, std::string(sets.status().message())});
+      return;
+    }
+    auto found = applyParamSets(*sets, *info.schema, user, params, f(), path);
+    issues_.insert(issues_.end(), found.begin(), found.end());
   }
 
   // Parameters marked `path: true` are stored absolute (relative ones name a file beside the

@@ -300,6 +300,22 @@ core::Status evaluateFrames(const config::Experiment& experiment, const RunSetup
   return core::Status::ok();
 }
 
+// Re-running a run folder's config.yaml: says which selection that run was invoked with.
+void logRecordedSelection(const config::Experiment& experiment, const RunSelection& now,
+                          spdlog::logger& logger) {
+  const auto before = recordedSelection(experiment.file);
+  if (!before) return;
+  if (*before == now) {
+    logger.info("{} is a run folder's config; its run used the same selection ({})",
+                experiment.file.string(), selectionFlags(*before));
+  } else {
+    logger.warn(
+        "{} is a run folder's config; its run used {}, this one {}: pass the recorded flags to "
+        "reproduce its rows",
+        experiment.file.string(), selectionFlags(*before), selectionFlags(now));
+  }
+}
+
 RunInfo runInfoOf(const config::Experiment& experiment, const RunSetup& setup) {
   RunInfo info;
   info.name = experiment.name;
@@ -359,6 +375,8 @@ core::Expected<AblationSummary> runAblation(const config::Experiment& experiment
 
   RunInfo info = runInfoOf(experiment, setup.value());
   info.provenance = runProvenance(experiment, host, setup->plugins);
+  info.provenance.selection = runSelection(options.frames, options.shard, options.only);
+  logRecordedSelection(experiment, info.provenance.selection, *logger);
   auto sink = ResultSink::open(options.out_dir, setup->pairs, setup->settings.metric.definition,
                                *logger, info.config_hashes);
   if (!sink) return sink.status();

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "orfield/version.hpp"
 #include "source_revision.hpp"
 
@@ -137,6 +139,41 @@ Provenance runProvenance(const config::Experiment& experiment, const plugin::Plu
   p.framework_version = ORFIELD_VERSION_STRING;
   for (const auto& [type, used] : types) p.plugins.push_back(recordOf(host, type));
   return p;
+}
+
+RunSelection runSelection(const FrameSelection& frames, const Shard& shard,
+                          const std::vector<std::string>& only) {
+  RunSelection s;
+  s.frames = std::to_string(frames.begin) + ":" +
+             (frames.end < 0 ? std::string() : std::to_string(frames.end)) + ":" +
+             std::to_string(frames.step);
+  s.shard = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  s.only = only;
+  return s;
+}
+
+std::string selectionFlags(const RunSelection& selection) {
+  std::string flags = "--frames " + selection.frames + " --shard " + selection.shard;
+  if (!selection.only.empty()) flags += " --only";
+  for (const std::string& o : selection.only) flags += " " + o;
+  return flags;
+}
+
+std::optional<RunSelection> recordedSelection(const std::filesystem::path& config_file) {
+  std::ifstream in(config_file.parent_path() / "run.json");
+  if (!in) return std::nullopt;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.contains("selection")) return std::nullopt;
+    const nlohmann::json& s = j.at("selection");
+    RunSelection out;
+    out.frames = s.at("frames").get<std::string>();
+    out.shard = s.at("shard").get<std::string>();
+    out.only = s.at("only").get<std::vector<std::string>>();
+    return out;
+  } catch (const std::exception&) {
+    return std::nullopt;  // not a run folder's run.json: nothing to say
+  }
 }
 
 }  // namespace orfield::pipeline

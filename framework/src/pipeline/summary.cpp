@@ -150,6 +150,8 @@ core::Status writeRunInfo(const std::filesystem::path& dir, const RunInfo& info)
                             {"fingerprint", r.fingerprint},
                             {"sha256", r.sha256}});
   }
+  const RunSelection& sel = info.provenance.selection;
+  j["selection"] = {{"frames", sel.frames}, {"only", sel.only}, {"shard", sel.shard}};
   if (!info.config_hashes.empty()) {
     j["config_hashes"] = nlohmann::json::array();
     for (const PairConfigHash& h : info.config_hashes) {
@@ -187,6 +189,12 @@ core::Expected<RunInfo> readRunInfo(const std::filesystem::path& dir) {
       info.provenance.plugins.push_back({p.value("type", ""), p.value("kind", ""),
                                          p.value("library", ""), p.value("version", ""),
                                          p.value("fingerprint", ""), p.value("sha256", "")});
+    }
+    if (j.contains("selection")) {
+      const auto& sel = j.at("selection");
+      info.provenance.selection = {sel.at("frames").get<std::string>(),
+                                   sel.at("only").get<std::vector<std::string>>(),
+                                   sel.at("shard").get<std::string>()};
     }
     if (j.contains("config_hashes")) {
       for (const auto& h : j.at("config_hashes")) {

@@ -1,7 +1,9 @@
 // The field_rrt_star plugin, loaded through the plugin host: profiles, determinism, bad input.
 #include <gtest/gtest.h>
 
+#include "orfield/config/param_sets.hpp"
 #include "orfield/plan/field_energy.hpp"
+#include "orfield/plan/field_rrt_star.hpp"
 #include "orfield/plan/synthetic_fields.hpp"
 #include "planner_test_util.hpp"
 
@@ -74,3 +76,32 @@ TEST(FieldRrtStarPlugin, ReportsANanFieldAsAStatus) {
 }
 
 }  // namespace
+
+// The schema's `sets` (what a run's config.yaml records) equal what configure runs.
+TEST(FieldRrtStarPlugin, SchemaSetsAreTheProfiles) {
+  orfield::plugin::PluginHost host(orfield::log::makeLogger("test", spdlog::level::warn));
+  host.setSearchPaths({PLANNER_PLUGIN_DIR});
+  ASSERT_TRUE(host.scan().isOk());
+  auto info = host.find("field_rrt_star");
+  ASSERT_TRUE(info.hasValue());
+  auto sets = orfield::config::parseParamSets(info.value()->schema_yaml, *info.value()->schema,
+                                              "field_rrt_star schema");
+  ASSERT_TRUE(sets.hasValue()) << sets.status().message();
+  const auto& profiles = sets->by_param.at("profile");
+  for (const char* name : {"paper_kitti", "paper_campus", "authors_code"}) {
+    const auto code = orfield::plan::fieldRrtStarProfile(name);
+    ASSERT_TRUE(code.hasValue()) << name;
+    const YAML::Node& set = profiles.at(name);
+    EXPECT_DOUBLE_EQ(set["step_m"].as<double>(), code->step_m) << name;
+    EXPECT_DOUBLE_EQ(set["neighbour_radius_m"].as<double>(), code->neighbour_radius_m) << name;
+    EXPECT_DOUBLE_EQ(set["radius_m"].as<double>(), code->radius_m) << name;
+    EXPECT_EQ(set["downsample"].as<bool>(), code->downsample) << name;
+  }
+  // authors_exact does not run the own tree: its keys are left out of the effective config.
+  const YAML::Node& exact = profiles.at("authors_exact");
+  for (const char* key : {"step_m", "neighbour_radius_m", "radius_m", "downsample"}) {
+    ASSERT_TRUE(exact[key]) << key;
+    EXPECT_TRUE(exact[key].IsNull()) << key;
+  }
+  EXPECT_FALSE(orfield::plan::fieldRrtStarProfile("authors_exact").hasValue());
+}

@@ -10,8 +10,28 @@ parameters:
       released code's sizes). authors_exact runs the authors' planner to the letter
       (method-reference §5.2: their random sequence, nearest rule, Bresenham edges, pseudo targets
       joining the tree, output selection), set by the exact_* switches below and ignoring the
-      own tree's parameters. Any profile but custom overrides step_m, neighbour_radius_m,
-      radius_m and downsample.
+      own tree's parameters. Any profile but custom sets step_m, neighbour_radius_m, radius_m and
+      downsample (`sets` below; a run's config.yaml shows them, and writing another value is an
+      error); authors_exact leaves the own tree's keys out, the others the exact_* keys.
+      plugin_test FieldRrtStarPlugin.SchemaSetsAreTheProfiles keeps `sets` equal to the code.
+    sets:
+      paper_kitti: {step_m: 1.0, neighbour_radius_m: 2.0, radius_m: 20.0, downsample: false,
+                    exact_sampler: ~, exact_srand_seed: ~, exact_same_cell_bonus: ~,
+                    exact_edge_cells: ~, exact_targets_join_tree: ~, exact_root_cone_deg: ~,
+                    exact_downsample: ~}
+      paper_campus: {step_m: 0.75, neighbour_radius_m: 1.5, radius_m: 20.0, downsample: false,
+                     exact_sampler: ~, exact_srand_seed: ~, exact_same_cell_bonus: ~,
+                     exact_edge_cells: ~, exact_targets_join_tree: ~, exact_root_cone_deg: ~,
+                     exact_downsample: ~}
+      authors_code: {step_m: 1.984, neighbour_radius_m: 3.968, radius_m: 19.84, downsample: true,
+                     exact_sampler: ~, exact_srand_seed: ~, exact_same_cell_bonus: ~,
+                     exact_edge_cells: ~, exact_targets_join_tree: ~, exact_root_cone_deg: ~,
+                     exact_downsample: ~}
+      authors_exact: {step_m: ~, neighbour_radius_m: ~, radius_m: ~, downsample: ~,
+                      root_cone_deg: ~, obstacle_weight: ~, target_phase_share: ~}
+      custom: {exact_sampler: ~, exact_srand_seed: ~, exact_same_cell_bonus: ~,
+               exact_edge_cells: ~, exact_targets_join_tree: ~, exact_root_cone_deg: ~,
+               exact_downsample: ~}
   iterations:
     type: int
     default: 1000

@@ -1,9 +1,11 @@
 // Provenance of a run: which plugin libraries ran (file, type, kind, the framework version they
 // were built against, build fingerprint, SHA-256 of the .so) and the git revision of the source
-// tree the framework was built from, as recorded in run.json so that a result names its code.
+// tree the framework was built from, as recorded in run.json so that a result names its code;
+// and the selection (--frames, --only, --shard) the run was invoked with, so that it re-runs.
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
 #include "orfield/pipeline/plugin_set.hpp"
+#include "orfield/pipeline/selection.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace orfield::pipeline {
@@ -24,11 +27,31 @@ struct PluginLibraryRecord {
   std::string sha256;       // of the library file, lower-case hex ("unreadable: ..." if not)
 };
 
+// What an `orfield ablate` invocation selected, as its flags' canonical text ("A:B:STEP" with an
+// empty B for open, "I/N"); a folder resumed with other flags records the last invocation's.
+struct RunSelection {
+  std::string frames = "0::1";
+  std::vector<std::string> only;  // empty: every pair
+  std::string shard = "0/1";
+  friend bool operator==(const RunSelection&, const RunSelection&) = default;
+};
+
 struct Provenance {
   std::string source_revision;  // `git rev-parse HEAD` when the build was configured, or "unknown"
   std::string framework_version;
   std::vector<PluginLibraryRecord> plugins;  // sorted by type, one per type
+  RunSelection selection;
 };
+
+ORFIELD_API RunSelection runSelection(const FrameSelection& frames, const Shard& shard,
+                                      const std::vector<std::string>& only);
+
+// The selection as `orfield ablate` flags, e.g. "--frames 0:6:1 --shard 0/1 --only Gr Ne/RRT".
+ORFIELD_API std::string selectionFlags(const RunSelection& selection);
+
+// The selection recorded in the run.json beside `config_file` (a run folder's config.yaml);
+// nullopt when there is none or it records no selection (an older folder).
+ORFIELD_API std::optional<RunSelection> recordedSelection(const std::filesystem::path& config_file);
 
 // The git revision of the source tree recorded at configure time ("unknown" outside a checkout).
 ORFIELD_API std::string sourceRevision();
