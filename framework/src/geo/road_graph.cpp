@@ -5,6 +5,8 @@
 #include <osmium/visitor.hpp>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <unordered_map>
 
@@ -153,8 +155,16 @@ core::Expected<RoadGraph> readOsmRoads(const std::filesystem::path& file,
   }
   Collector c;
   try {
-    osmium::io::Reader reader{osmium::io::File(file.string()),
-                              osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};
+    // libosmium leaks the descriptor of a file it fails to parse (fuzz_osm_pbf: one per
+    // malformed PBF, until open() fails): it gets the bytes instead, format and compression
+    // still from the file name.
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return core::ioError("cannot open OSM file " + file.string());
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const osmium::io::File named(file.string());
+    osmium::io::File input(bytes.data(), bytes.size());
+    input.set_format(named.format()).set_compression(named.compression());
+    osmium::io::Reader reader{input, osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};
     osmium::apply(reader, c);
     reader.close();
   } catch (const std::exception& e) {

@@ -102,6 +102,25 @@ TEST(RoadGraph, RejectsANodeOutsideTheLatLonRange) {
   EXPECT_NE(g.status().message().find("node 2"), std::string::npos) << g.status().message();
 }
 
+// Found by fuzz/fuzz_osm_pbf: libosmium kept the descriptor of every malformed PBF it failed
+// on, until open() failed. A malformed PBF read 50 times leaves the open descriptors as they were.
+TEST(RoadGraph, AMalformedPbfLeavesNoFileDescriptorOpen) {
+  const std::filesystem::path bad =
+      std::filesystem::path(ORFIELD_SOURCE_DIR) / "fuzz/corpus/osm_pbf/fd_leak_malformed_blob";
+  const auto file = std::filesystem::temp_directory_path() / "orfield_fd_leak_test.osm.pbf";
+  std::filesystem::copy_file(bad, file, std::filesystem::copy_options::overwrite_existing);
+  auto openFds = [] {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) (void)e, ++n;
+    return n;
+  };
+  ASSERT_FALSE(orfield::geo::readOsmRoads(file).hasValue());
+  const int before = openFds();
+  for (int i = 0; i < 50; ++i) ASSERT_FALSE(orfield::geo::readOsmRoads(file).hasValue());
+  EXPECT_EQ(openFds(), before);
+  std::filesystem::remove(file);
+}
+
 const std::filesystem::path kData = ORFIELD_SHARED_DATA_DIR;
 
 TEST(RoadGraphRealData, ReadsBerlinOsmGzAndMonacoPbf) {
