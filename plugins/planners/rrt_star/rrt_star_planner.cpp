@@ -248,6 +248,9 @@ class RrtStarPlanner : public orfield::plugin::Planner {
     exact_ = p["profile"].as<std::string>() == "authors_exact";
     exact_params_ = orfield::plan::authorsModularParams();
     exact_params_.iterations = p["iterations"].as<int>();
+    seed_ = context.seed;
+    // authors_exact uses only iterations (its schema `sets` leaves the OMPL keys out).
+    if (exact_) return exact_params_.validate().withContext("planners." + context.id);
     params_.iterations = p["iterations"].as<int>();
     params_.range_m = p["range_m"].as<double>();
     params_.goal_tolerance_m = p["goal_tolerance_m"].as<double>();
@@ -255,8 +258,6 @@ class RrtStarPlanner : public orfield::plugin::Planner {
     params_.max_target_distance_m = p["max_target_distance_m"].as<double>();
     params_.rewire_factor = p["rewire_factor"].as<double>();
     if (context.logger) orfield::log::routeOmplOutput(context.logger);
-    seed_ = context.seed;
-    if (exact_) return exact_params_.validate().withContext("planners." + context.id);
     return params_.validate().withContext("planners." + context.id);
   }
 

@@ -8,7 +8,12 @@ parameters:
       authors_exact - the authors' Modular (their RRT* in shortest-path mode on 2x2 block means,
       std::srand(0)'s samples, tree restricted to drivable cells, path to the node nearest the last
       local OSM point; method-reference §5.4). ompl - OMPL's RRT* to that point (capped at
-      max_target_distance_m) with the parameters below. authors_exact uses only iterations.
+      max_target_distance_m) with the parameters below. authors_exact uses only iterations: it
+      leaves the others out of the effective config (a run's config.yaml), and setting one to
+      another value than its default is an error.
+    sets:
+      authors_exact: {range_m: ~, goal_tolerance_m: ~, goal_bias: ~, max_target_distance_m: ~,
+                      rewire_factor: ~}
   iterations:
     type: int
     default: 1000
