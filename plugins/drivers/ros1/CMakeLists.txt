@@ -67,7 +67,7 @@ target_include_directories(orfield_ros1_bridge SYSTEM PUBLIC ${_ros1_nested})
 target_link_libraries(orfield_ros1_bridge PUBLIC Eigen3::Eigen ${_ros1_libs})
 orfield_set_warnings(orfield_ros1_bridge)
 
-orfield_add_plugin(ros1 SOURCES ros1_driver.cpp cycle_messages.cpp SCHEMA schema.yaml
+orfield_add_plugin(ros1 SOURCES ros1_driver.cpp cycle_messages.cpp gps_route.cpp SCHEMA schema.yaml
                    LINK orfield_ros1_bridge)
 
 add_executable(orfield_bag orfield_bag.cpp)

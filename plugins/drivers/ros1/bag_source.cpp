@@ -5,10 +5,12 @@
 #include <nav_msgs/Path.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/NavSatFix.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "cloud_conversion.hpp"
 #include "pose_lookup.hpp"
@@ -26,6 +28,7 @@ struct BagSource::Impl {
   std::vector<ros::Time> times;  // the same, exactly
   std::vector<std::string> frames;
   std::optional<Route> route;
+  std::vector<Fix> fixes;
   std::unique_ptr<rosbag::View> view;
   rosbag::View::iterator it;
   std::size_t position = 0;
@@ -36,11 +39,20 @@ struct BagSource::Impl {
     for (const auto& t : msg.transforms) tf.setTransform(t, "bag", is_static);
   }
 
-  // tf, odometry and route, in one pass.
+  // A fix without a position (STATUS_NO_FIX, NaN) is skipped.
+  void addFix(const sensor_msgs::NavSatFix& f) {
+    if (f.status.status < sensor_msgs::NavSatStatus::STATUS_FIX) return;
+    if (!std::isfinite(f.latitude) || !std::isfinite(f.longitude)) return;
+    const double alt = std::isfinite(f.altitude) ? f.altitude : 0.0;
+    fixes.push_back({f.header.stamp.toSec(), f.latitude, f.longitude, alt});
+  }
+
+  // tf, odometry, route and GPS fixes, in one pass.
   std::string readContext() {
     std::vector<std::string> topics = {"/tf", "/tf_static"};
     if (!options.odometry_topic.empty()) topics.push_back(options.odometry_topic);
     if (!options.route_topic.empty()) topics.push_back(options.route_topic);
+    if (!options.navsat_topic.empty()) topics.push_back(options.navsat_topic);
     rosbag::View v(bag, rosbag::TopicQuery(topics));
     for (const rosbag::MessageInstance& m : v) {
       if (auto t = m.instantiate<tf2_msgs::TFMessage>()) {
@@ -53,10 +65,14 @@ struct BagSource::Impl {
         r.frame_id = p->header.frame_id;
         for (const auto& s : p->poses) r.points.emplace_back(s.pose.position.x, s.pose.position.y);
         route = std::move(r);
+      } else if (auto f = m.instantiate<sensor_msgs::NavSatFix>()) {
+        addFix(*f);
       }
     }
     std::sort(odometry.begin(), odometry.end(),
               [](const StampedPose& a, const StampedPose& b) { return a.stamp_s < b.stamp_s; });
+    std::sort(fixes.begin(), fixes.end(),
+              [](const Fix& a, const Fix& b) { return a.stamp_s < b.stamp_s; });
     if (route && !route->frame_id.empty() && route->frame_id != options.map_frame) {
       return where() + ": the route on " + options.route_topic + " is in frame '" +
              route->frame_id + "', not map_frame '" + options.map_frame + "'";
@@ -111,6 +127,7 @@ std::string BagSource::open(const std::string& path, const SourceOptions& option
 std::size_t BagSource::size() const { return impl_->stamps.size(); }
 const std::vector<double>& BagSource::stamps() const { return impl_->stamps; }
 const std::optional<Route>& BagSource::route() const { return impl_->route; }
+const std::vector<Fix>& BagSource::fixes() const { return impl_->fixes; }
 
 std::optional<Eigen::Isometry3d> BagSource::pose(std::size_t i, std::string* error) const {
   const Impl& m = *impl_;

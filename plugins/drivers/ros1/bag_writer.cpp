@@ -4,6 +4,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <rosbag/bag.h>
+#include <sensor_msgs/NavSatFix.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_msgs/TFMessage.h>
 
@@ -142,6 +143,24 @@ std::string BagWriter::writeScan(double stamp_s, const Eigen::Isometry3d& map_to
       impl_->bag.write(o.odometry_topic, t, odom);
     }
     impl_->bag.write(o.points_topic, t, velodyneCloud(stamp_s, o.lidar_frame, xyzi, labels));
+  } catch (const std::exception& e) {
+    return "bag " + impl_->path + ": " + e.what();
+  }
+  return {};
+}
+
+std::string BagWriter::writeFix(const Fix& fix) {
+  sensor_msgs::NavSatFix msg;
+  msg.header.stamp = ros::Time(fix.stamp_s);
+  msg.header.frame_id = impl_->options.base_frame;
+  msg.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  msg.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
+  msg.latitude = fix.lat_deg;
+  msg.longitude = fix.lon_deg;
+  msg.altitude = fix.alt_m;
+  msg.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+  try {
+    impl_->bag.write(impl_->options.navsat_topic, msg.header.stamp, msg);
   } catch (const std::exception& e) {
     return "bag " + impl_->path + ": " + e.what();
   }

@@ -73,6 +73,12 @@ std::string statusJson(const plugin::CycleReport& report, const StatusCounters& 
   j["dropped_nonfinite_points"] = counters.dropped_nonfinite;
   j["rejected_scans"] = counters.rejected;
   j["last_driver_error"] = counters.last_driver_error;
+  if (counters.gps_route) {
+    j["route_registration"] = {{"fixes", counters.gps_fixes},
+                               {"travel_m", counters.gps_travel_m},
+                               {"median_residual_m", counters.route_residual_m},
+                               {"error", counters.route_registration_error}};
+  }
   return j.dump();
 }
 

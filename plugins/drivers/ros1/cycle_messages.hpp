@@ -29,6 +29,12 @@ struct StatusCounters {
   std::int64_t dropped_nonfinite = 0;
   std::int64_t rejected = 0;
   std::string last_driver_error;
+  // The GPS + OSM route (osm_route_file), when it is the route source.
+  bool gps_route = false;
+  std::int64_t gps_fixes = 0;
+  double gps_travel_m = 0.0;
+  double route_residual_m = -1.0;  // median cross-track residual of the last registration; -1: none
+  std::string route_registration_error;  // the last failed (re-)registration, "" when it worked
 };
 
 std::string statusJson(const plugin::CycleReport& report, const StatusCounters& counters);

@@ -5,6 +5,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <sensor_msgs/NavSatFix.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
@@ -56,7 +57,7 @@ struct OnlineNode::Impl {
   std::unique_ptr<tf2_ros::Buffer> tf;
   std::unique_ptr<tf2_ros::TransformListener> listener;
   std::unique_ptr<ros::AsyncSpinner> spinner;
-  ros::Subscriber points_sub, odom_sub, route_sub;
+  ros::Subscriber points_sub, odom_sub, route_sub, fix_sub;
   ros::Publisher path_pub, markers_pub, grid_pub, status_pub;
 
   std::mutex mutex;
@@ -66,6 +67,7 @@ struct OnlineNode::Impl {
   std::vector<StampedPose> odometry;  // newest last, bounded
   std::string odometry_child;
   std::optional<Route> route;
+  std::vector<Fix> fixes;  // since the last next(), bounded
 
   void onPoints(const sensor_msgs::PointCloud2ConstPtr& msg) {
     {
@@ -92,6 +94,15 @@ struct OnlineNode::Impl {
     route = std::move(r);
   }
 
+  void onFix(const sensor_msgs::NavSatFixConstPtr& msg) {
+    if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX) return;
+    if (!std::isfinite(msg->latitude) || !std::isfinite(msg->longitude)) return;
+    const double alt = std::isfinite(msg->altitude) ? msg->altitude : 0.0;
+    std::lock_guard<std::mutex> lock(mutex);
+    fixes.push_back({msg->header.stamp.toSec(), msg->latitude, msg->longitude, alt});
+    if (fixes.size() > 2000) fixes.erase(fixes.begin(), fixes.begin() + 1000);
+  }
+
   void start() {
     const SourceOptions& s = o.source;
     nh = std::make_unique<ros::NodeHandle>();
@@ -104,6 +115,7 @@ struct OnlineNode::Impl {
                                &Impl::onOdometry, this);
     }
     if (!s.route_topic.empty()) route_sub = nh->subscribe(s.route_topic, 1, &Impl::onRoute, this);
+    if (!s.navsat_topic.empty()) fix_sub = nh->subscribe(s.navsat_topic, 100, &Impl::onFix, this);
     const auto q = static_cast<std::uint32_t>(o.publish_queue);
     path_pub = nh->advertise<nav_msgs::Path>(o.path_topic, q);
     markers_pub = nh->advertise<visualization_msgs::MarkerArray>(o.markers_topic, q);
@@ -180,6 +192,8 @@ WaitResult OnlineNode::next(LiveScan* out, std::string* message) {
     m.consumed = m.received;
     out->received = m.received;
     out->route = m.route;
+    out->fixes.swap(m.fixes);
+    m.fixes.clear();
   }
   const std::string err =
       convertCloud(*msg, m.o.source.fields, m.o.source.points_topic, &out->scan);

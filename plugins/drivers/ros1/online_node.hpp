@@ -1,8 +1,8 @@
 // OnlineNode: the ros1 driver's live side. Joins the ROS master (ROS_MASTER_URI), subscribes to
 // the scans (newest kept: a scan that arrives while the previous one is being planned replaces
-// it and counts as dropped), tf or odometry and the route, and publishes the planned path, the
-// field arrows, the free-space grid and the status. Callbacks run on an AsyncSpinner; next()
-// waits on them. No ROS type in this header (the C++20 plugin holds one); C++17 inside.
+// it and counts as dropped), tf or odometry, the route and GPS fixes, and publishes the planned
+// path, the field arrows, the free-space grid and the status. Callbacks run on an AsyncSpinner;
+// next() waits on them. No ROS type in this header (the C++20 plugin holds one); C++17 inside.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +36,7 @@ struct LiveScan {
   Scan scan;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // lidar in the map frame
   std::optional<Route> route;                              // the newest route message
+  std::vector<Fix> fixes;     // GPS fixes (navsat_topic) received since the previous next()
   std::int64_t received = 0;  // scans received so far, this one included
 };
 

@@ -1,5 +1,6 @@
 // ros1: the ROS 1 driver. Live (default): subscribes to a PointCloud2, tf or nav_msgs/Odometry
-// and a nav_msgs/Path route on ROS_MASTER_URI, and publishes the planned path, the field arrows,
+// and a nav_msgs/Path route (or a route file, or GPS fixes + an OSM route registered to the
+// poses: gps_route.hpp) on ROS_MASTER_URI, and publishes the planned path, the field arrows,
 // the free-space grid and a JSON status (docs/deployment.md). Bag mode (`bag: FILE`): replays a
 // rosbag open loop with no master, with the driven future from the bag's poses as ground truth.
 #include <memory>
@@ -7,7 +8,9 @@
 
 #include "bag_source.hpp"
 #include "cycle_messages.hpp"
+#include "gps_route.hpp"
 #include "online_node.hpp"
+#include "orfield/io/gps_csv.hpp"
 #include "orfield/io/kitti_sequence.hpp"
 #include "orfield/plugin/frame_access.hpp"
 #include "orfield/plugin/register.hpp"
@@ -29,6 +32,29 @@ core::PointCloud toCloud(Scan&& scan) {
   return c;
 }
 
+std::filesystem::path resolve(const std::string& name, const plugin::PluginContext& context) {
+  std::filesystem::path file = name;
+  if (file.is_relative() && !context.config_dir.empty()) file = context.config_dir / file;
+  return file;
+}
+
+// The OSM route as lat/lon in driving order: a route CSV (`orfield osm register --route`).
+core::Expected<std::vector<io::GpsSample>> readOsmRoute(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  for (const char* ext : {".osm", ".osm.gz", ".osm.bz2", ".osm.pbf", ".pbf"}) {
+    const std::string e = ext;
+    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0) {
+      return core::invalidArgument(
+          "ros1: osm_route_file = " + file.string() +
+          " is an OSM map, which holds roads but no route: give the route as a route CSV "
+          "(time_s,lat_deg,lon_deg,... in driving order, as `orfield osm register --route`)");
+    }
+  }
+  auto route = io::readGpsCsv(file);
+  if (!route) return route.status().withContext("ros1 osm_route_file");
+  return route;
+}
+
 std::shared_ptr<const core::Path> toPath(const Route& route) {
   auto p = std::make_shared<core::Path>();
   p->points = route.points;
@@ -44,18 +70,24 @@ class Ros1Driver : public plugin::Driver {
     ORFIELD_RETURN_IF_ERROR(readParams(context.params, &params_));
     ORFIELD_RETURN_IF_ERROR(params_.validate());
     if (!params_.route_file.empty()) {
-      std::filesystem::path file = params_.route_file;
-      if (file.is_relative() && !context.config_dir.empty()) file = context.config_dir / file;
-      auto route = io::readGuidance(file);
+      auto route = io::readGuidance(resolve(params_.route_file, context));
       if (!route) return route.status().withContext("ros1 route_file");
       file_route_ = std::make_shared<const core::Path>(std::move(*route));
     }
+    if (params_.gpsRoute()) ORFIELD_RETURN_IF_ERROR(configureGpsRoute(context));
     if (params_.bag.empty()) return Status::ok();  // live: joins the master at the first next()
     std::unique_ptr<BagSource> bag;
     const std::string err = BagSource::open(params_.bag, params_.source, &bag);
     if (!err.empty()) return core::notFound("ros1: " + err);
     bag_ = std::move(bag);
     if (bag_->route()) bag_route_ = toPath(*bag_->route());
+    if (gps_ && !params_.source.navsat_topic.empty()) {
+      if (bag_->fixes().empty()) {
+        return core::notFound("ros1: bag " + params_.bag + ": no GPS fix on navsat_topic " +
+                              params_.source.navsat_topic);
+      }
+      timed_fixes_ = bag_->fixes();
+    }
     return Status::ok();
   }
 
@@ -111,6 +143,12 @@ class Ros1Driver : public plugin::Driver {
   }
 
  private:
+  Status configureGpsRoute(const plugin::PluginContext& context);
+  Status gpsRouteAt(double stamp_s, const core::Pose3& pose, core::StatusCode waiting);
+  std::shared_ptr<const core::Path> currentRoute() const {
+    if (gps_) return gps_->route();
+    return file_route_ ? file_route_ : bag_route_;
+  }
   Status nextFromBag(core::Frame* frame);
   Status nextLive(core::Frame* frame);
   Status checkJump(const core::Pose3& pose, std::int64_t index);
@@ -127,6 +165,9 @@ class Ros1Driver : public plugin::Driver {
   std::unique_ptr<BagSource> bag_;
   std::unique_ptr<OnlineNode> live_;
   std::shared_ptr<const core::Path> bag_route_, file_route_, live_route_;
+  std::unique_ptr<GpsRoute> gps_;
+  std::vector<Fix> timed_fixes_;  // gps_file, or the bag's fixes: fed up to each scan's stamp
+  std::size_t fix_cursor_ = 0;
   std::int64_t consumed_ = 0;
   std::size_t next_ = 0;
   bool has_previous_ = false;
@@ -136,6 +177,47 @@ class Ros1Driver : public plugin::Driver {
   std::string last_frame_id_;
   StatusCounters counters_;
 };
+
+Status Ros1Driver::configureGpsRoute(const plugin::PluginContext& context) {
+  auto route = readOsmRoute(resolve(params_.osm_route_file, context));
+  if (!route) return route.status();
+  if (route->size() < 2) {
+    return core::invalidArgument("ros1: osm_route_file = " + params_.osm_route_file + " has " +
+                                 std::to_string(route->size()) + " point(s), a route needs 2");
+  }
+  if (!params_.gps_file.empty()) {
+    auto track = io::readGpsCsv(resolve(params_.gps_file, context));
+    if (!track) return track.status().withContext("ros1 gps_file");
+    for (const io::GpsSample& s : *track)
+      timed_fixes_.push_back({s.time_s, s.lat_deg, s.lon_deg, s.alt_m});
+  }
+  GpsRouteOptions o;
+  o.min_fixes = params_.registration_min_fixes;
+  o.min_travel_m = params_.registration_min_travel_m;
+  o.min_turn_deg = params_.registration_min_turn_deg;
+  o.every_fixes = params_.registration_every_fixes;
+  gps_ = std::make_unique<GpsRoute>(std::move(*route), o);
+  counters_.gps_route = true;
+  return Status::ok();
+}
+
+// Feeds the fixes up to `stamp_s` and the scan's pose, and registers when due. `waiting` is the
+// code while there is no route yet.
+Status Ros1Driver::gpsRouteAt(double stamp_s, const core::Pose3& pose, core::StatusCode waiting) {
+  for (; fix_cursor_ < timed_fixes_.size() && timed_fixes_[fix_cursor_].stamp_s <= stamp_s;
+       ++fix_cursor_) {
+    gps_->addFix(timed_fixes_[fix_cursor_]);
+  }
+  gps_->addPose(stamp_s, pose);
+  const Status st = gps_->update();
+  counters_.gps_fixes = static_cast<std::int64_t>(gps_->fixCount());
+  counters_.gps_travel_m = gps_->travelM();
+  counters_.route_residual_m = gps_->route() ? gps_->medianResidualM() : -1.0;
+  counters_.route_registration_error = gps_->lastError();
+  if (st.isOk()) return st;
+  counters_.last_driver_error = "ros1: " + st.message();
+  return {waiting, counters_.last_driver_error};
+}
 
 Status Ros1Driver::checkJump(const core::Pose3& pose, std::int64_t index) {
   const bool had = has_previous_;
@@ -184,7 +266,10 @@ Status Ros1Driver::nextFromBag(core::Frame* frame) {
     frame->index = static_cast<std::int64_t>(i);
     frame->stamp_s = bag_->stamps()[i];
     frame->pose = *pose;
-    frame->route = file_route_ ? file_route_ : bag_route_;
+    if (gps_)
+      ORFIELD_RETURN_IF_ERROR(
+          gpsRouteAt(frame->stamp_s, *pose, core::StatusCode::kFailedPrecondition));
+    frame->route = currentRoute();
     return checkJump(frame->pose, frame->index);
   }
   Scan scan;
@@ -195,7 +280,9 @@ Status Ros1Driver::nextFromBag(core::Frame* frame) {
   frame->index = static_cast<std::int64_t>(i);
   frame->stamp_s = scan.stamp_s;
   frame->pose = *pose;
-  frame->route = file_route_ ? file_route_ : bag_route_;
+  if (gps_)
+    ORFIELD_RETURN_IF_ERROR(gpsRouteAt(scan.stamp_s, *pose, core::StatusCode::kFailedPrecondition));
+  frame->route = currentRoute();
   frame->cloud = toCloud(std::move(scan));
   frame->ground_truth.reset();
   frame->drive.reset();
@@ -211,6 +298,9 @@ Status Ros1Driver::nextLive(core::Frame* frame) {
   LiveScan in;
   std::string message;
   const WaitResult r = live_->next(&in, &message);
+  if (gps_) {  // fixes count even when the scan is unusable
+    for (const Fix& f : in.fixes) gps_->addFix(f);
+  }
   if (r != WaitResult::kScan) {
     counters_.last_driver_error = "ros1: " + message;
     if (r == WaitResult::kError) ++counters_.rejected;
@@ -219,7 +309,10 @@ Status Ros1Driver::nextLive(core::Frame* frame) {
   }
   if (in.route && (!live_route_ || live_route_->points != in.route->points))
     live_route_ = toPath(*in.route);
-  frame->route = file_route_ ? file_route_ : live_route_;
+  if (gps_) {
+    ORFIELD_RETURN_IF_ERROR(gpsRouteAt(in.scan.stamp_s, in.pose, core::StatusCode::kTimeout));
+  }
+  frame->route = gps_ ? gps_->route() : file_route_ ? file_route_ : live_route_;
   if (!frame->route || frame->route->points.size() < 2) {
     return {core::StatusCode::kTimeout,
             "ros1: no route yet (route_topic = " + params_.source.route_topic + ")"};

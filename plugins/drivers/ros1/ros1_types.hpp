@@ -41,6 +41,14 @@ struct Scan {
   std::size_t points_in_message = 0;
 };
 
+// A GPS fix (sensor_msgs/NavSatFix, or a GPS CSV line): WGS-84 degrees, metres, the fix's stamp.
+struct Fix {
+  double stamp_s = 0.0;
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double alt_m = 0.0;
+};
+
 struct Route {
   std::string frame_id;
   std::vector<Eigen::Vector2d> points;  // map frame [m]
@@ -72,6 +80,7 @@ struct SourceOptions {
   std::string points_topic = "/points";
   std::string route_topic = "/route";  // nav_msgs/Path; empty: the route comes from a file
   std::string odometry_topic;          // nav_msgs/Odometry; empty: the pose comes from tf
+  std::string navsat_topic;            // sensor_msgs/NavSatFix; empty: no GPS from ROS
   std::string map_frame = "map";
   std::string lidar_frame;        // empty: the cloud's header.frame_id
   double pose_tolerance_s = 0.1;  // odometry farther than this from a scan's stamp is stale

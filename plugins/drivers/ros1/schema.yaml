@@ -37,12 +37,50 @@ parameters:
   route_topic:
     type: string
     default: "/route"
-    description: nav_msgs/Path route in map_frame (newest message); empty = route_file.
+    description: nav_msgs/Path route in map_frame (newest message); set "" to use route_file or GPS + OSM.
   route_file:
     type: string
     default: ""
     path: true
-    description: A guidance_osm.txt-format route in map_frame, used when route_topic is empty.
+    description: A guidance_osm.txt-format route in map_frame (route_topic must be "").
+  navsat_topic:
+    type: string
+    default: ""
+    description: sensor_msgs/NavSatFix GPS fixes registering osm_route_file into map_frame (empty = off; route_topic must be "").
+  gps_file:
+    type: string
+    default: ""
+    path: true
+    description: GPS CSV (time_s,lat_deg,lon_deg,alt_m,..., times on the scans' clock), the alternative to navsat_topic.
+  osm_route_file:
+    type: string
+    default: ""
+    path: true
+    description: The OSM route as a route CSV (lat/lon in driving order, as `orfield osm register --route`), registered to the poses by the GPS fixes.
+  registration_min_fixes:
+    type: int
+    default: 20
+    min: 10
+    max: 100000
+    description: GPS fixes needed before the first registration (no route until then).
+  registration_min_travel_m:
+    type: double
+    default: 30.0
+    min: 10.0
+    max: 100000.0
+    description: Distance the poses must have travelled before the first registration [m].
+  registration_min_turn_deg:
+    type: double
+    default: 60.0
+    min: 0.0
+    max: 360.0
+    description: Spread of the heading the poses must have shown before the first registration (a straight drive leaves the route's along-track position unknown) [deg].
+  registration_every_fixes:
+    type: int
+    default: 50
+    min: 1
+    max: 1000000
+    description: Re-register the route after this many new GPS fixes.
   map_frame:
     type: string
     default: "map"
