@@ -3,7 +3,8 @@
 // the driven future), tf and odometry give the same poses, a pose jump rejects its scan naming
 // it, a missing bag fails configure naming the file; live without a master says so. The GPS +
 // OSM route: NavSatFix (or a GPS CSV) + a route CSV registered onto the ground-truth route, a
-// clear "not enough fixes yet", conflicting route sources refused naming the keys.
+// clear "not enough fixes yet", a stationary track refused with its reason, conflicting route
+// sources refused naming the keys.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -405,6 +406,36 @@ TEST(Ros1GpsRoute, TooFewFixesSayHowManyItHasAndNeeds) {
             std::string::npos)
       << st.toString();
   EXPECT_FALSE(f.route);
+}
+
+TEST(Ros1GpsRoute, AStationaryGpsTrackIsNeverARouteAndTheErrorSaysWhy) {
+  const GpsDrive drive;
+  YAML::Node p = gpsParams(drive, writeGpsBag(drive, false));
+  const fs::path csv = sequence().root / "gps_stationary.csv";
+  std::ofstream out(csv);
+  out.precision(15);
+  for (double t = GpsDrive::kT0 + 0.05; t <= GpsDrive::kT0 + drive.length() / 5.0; t += 0.2) {
+    const Eigen::Vector3d g = drive.enu.reverse(0.0, 0.0);  // a receiver left at the start
+    out << t << "," << g.x() << "," << g.y() << ",0,0\n";
+  }
+  out.close();
+  p["gps_file"] = csv.string();
+  Loaded l = load(p);
+  ASSERT_TRUE(l.driver.hasValue()) << l.driver.status().toString();
+  core::Frame f;
+  core::Status st;
+  for (int i = 0; i < 1000; ++i) {
+    st = l.driver.value()->next(&f);
+    if (st.code() == core::StatusCode::kEndOfData) break;
+    ASSERT_EQ(st.code(), core::StatusCode::kFailedPrecondition) << i;
+    if (i == 200) {
+      EXPECT_NE(st.message().find("no route yet: GPS route registration ("), std::string::npos)
+          << st.toString();
+      EXPECT_NE(st.message().find("the GPS track is stationary"), std::string::npos)
+          << st.toString();
+    }
+  }
+  EXPECT_EQ(st.code(), core::StatusCode::kEndOfData);
 }
 
 TEST(Ros1GpsRoute, ConflictingOrIncompleteRouteSourcesAreRefusedNamingTheKeys) {
