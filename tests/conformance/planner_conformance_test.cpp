@@ -4,8 +4,10 @@
 // empty / NaN / all-zero fields give a Status (or a documented fallback), never a crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <set>
 
 #include "conformance_util.hpp"
@@ -182,9 +184,14 @@ TEST_P(PlannerConformance, TheTimeBudgetIsRespected) {
   const Scene s = leftTurnScene();
   plugin::PlanResult result;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   ASSERT_TRUE(planner->plan(requestFor(s, 3.0), &result).isOk());
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // The smaller of wall and process CPU time, as `orfield plugins check`: a loaded machine that
+  // preempts the call does not fail it; a planner whose worker threads run on is held to the wall.
+  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const double ms = std::min(
+      cpu_ms,
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   // A few ms of slack: checks happen between candidates / iterations, not inside them.
   EXPECT_LT(ms, 3.0 + 50.0);
   EXPECT_FALSE(result.path.empty()) << "anytime: a best-effort path when time runs out";

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "budget_clock.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/field_filters.hpp"
 #include "orfield/plan/glibc_rand.hpp"
@@ -176,8 +177,11 @@ TEST(AuthorsRrt, ATinyBudgetReturnsABestEffortPath) {
       request.start.yaw = yaw;
       request.time_budget_ms = 1e-3;
       PlanResult result;
-      ASSERT_TRUE(orfield::plan::planAuthorsRrt(request, params, &result).isOk());
-      EXPECT_LT(result.debug.time_ms, 50.0);
+      orfield::core::Status status;
+      const double ms = orfield::test::budgetMs(
+          [&] { status = orfield::plan::planAuthorsRrt(request, params, &result); });
+      ASSERT_TRUE(status.isOk());
+      EXPECT_LT(ms, 50.0);
       EXPECT_LT(result.debug.iterations, 100);
       ASSERT_FALSE(result.path.empty())
           << "modular " << modular << " yaw " << yaw << ": " << result.debug.note;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "budget_clock.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/field_rrt_star.hpp"
 #include "orfield/plan/synthetic_fields.hpp"
@@ -83,8 +84,11 @@ TEST(FieldRrtStar, RespectsTheTimeBudget) {
   request.field = &field;
   request.time_budget_ms = 20.0;
   PlanResult result;
-  ASSERT_TRUE(orfield::plan::planFieldRrtStar(request, params, &result).isOk());
-  EXPECT_LT(result.debug.time_ms, 20.0 + 15.0);
+  orfield::core::Status status;
+  const double ms = orfield::test::budgetMs(
+      [&] { status = orfield::plan::planFieldRrtStar(request, params, &result); });
+  ASSERT_TRUE(status.isOk());
+  EXPECT_LT(ms, 20.0 + 15.0);
   EXPECT_LT(result.debug.iterations, 1000000);
   EXPECT_EQ(result.debug.status, PlanStatus::kApproximateSolution);
   EXPECT_FALSE(result.path.empty());
@@ -106,8 +110,11 @@ TEST(FieldRrtStar, ATinyBudgetReturnsABestEffortPathForEveryProfile) {
       request.start.yaw = yaw;
       request.time_budget_ms = 1e-3;
       PlanResult result;
-      ASSERT_TRUE(orfield::plan::planFieldRrtStar(request, *params, &result).isOk()) << profile;
-      EXPECT_LT(result.debug.time_ms, 50.0) << profile;
+      orfield::core::Status status;
+      const double ms = orfield::test::budgetMs(
+          [&] { status = orfield::plan::planFieldRrtStar(request, *params, &result); });
+      ASSERT_TRUE(status.isOk()) << profile;
+      EXPECT_LT(ms, 50.0) << profile;
       EXPECT_LT(result.debug.iterations, 100) << profile;
       ASSERT_GE(result.path.size(), 2u) << profile << " yaw " << yaw << ": " << result.debug.note;
       EXPECT_EQ(result.path.points.front(), Eigen::Vector2d::Zero());
