@@ -41,10 +41,21 @@ case "$case_name" in
     ;;
   shipped_configs)
     # Experiment configs; configs/train/*.yaml are training configs (learn_test TrainConfig.ShippedConfigsLoad).
+    # A config whose replay root (../shared/data) is absent here is not skipped: validate must
+    # then fail naming the folder (issue 15 item 4: validate checks the data the run reads).
     n=0
     while IFS= read -r f; do
-      "$cli" config validate "$f" || fail "$f does not validate"
       n=$((n + 1))
+      root=$(grep -oE '^\s*root:\s*[^ #]+' "$f" | head -1 | sed -E 's/^\s*root:\s*//')
+      [ -n "$root" ] && root=$(cd "$(dirname "$f")" && realpath -m "$root")
+      if [ -n "$root" ] && [ ! -d "$root" ]; then
+        echo "DATA ABSENT: $f reads $root, which is missing here: validate must fail naming it"
+        out=$("$cli" config validate "$f" 2>&1)
+        rc=$?
+        [ "$rc" -eq 1 ] && grep -qF "$root" <<<"$out" || fail "$f exited $rc without naming $root: $out"
+        continue
+      fi
+      "$cli" config validate "$f" || fail "$f does not validate"
     done < <(find configs -name '*.yaml' -not -path 'configs/sim/*' -not -path 'configs/train/*' | sort)
     [ "$n" -gt 0 ] || fail "no configs found"
     ;;
