@@ -3,13 +3,38 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "orfield/io/atomic_file.hpp"
 
 namespace orfield::learn {
 
 namespace {
+
+// An integer field: a JSON integer that fits T. A float or an out-of-range value (4e30 for a
+// depth, found by fuzz_model_card) is an error naming the key, never a float-to-int conversion.
+template <class T>
+T integerAt(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  constexpr auto kMin = std::numeric_limits<T>::min();
+  constexpr auto kMax = std::numeric_limits<T>::max();
+  if (v.is_number_unsigned()) {
+    const auto x = v.get<std::uint64_t>();
+    if (x <= static_cast<std::uint64_t>(kMax)) return static_cast<T>(x);
+  } else if (v.is_number_integer()) {
+    const auto x = v.get<std::int64_t>();
+    if (x >= kMin && x <= kMax) return static_cast<T>(x);
+  }
+  throw std::out_of_range(std::string("'") + key + "' must be an integer of at most " +
+                          std::to_string(kMax) + ", not " + v.dump());
+}
+
+template <class T>
+T integerOr(const nlohmann::json& j, const char* key, T fallback) {
+  return j.contains(key) ? integerAt<T>(j, key) : fallback;
+}
 
 nlohmann::json specJson(const NetworkSpec& s) {
   nlohmann::json inputs = nlohmann::json::array();
@@ -31,12 +56,12 @@ nlohmann::json specJson(const NetworkSpec& s) {
 core::Expected<NetworkSpec> specFromJson(const nlohmann::json& j) {
   NetworkSpec s;
   s.architecture = j.at("architecture").get<std::string>();
-  s.base_channels = j.at("base_channels").get<int>();
-  s.downsample = j.at("downsample").get<int>();
-  s.depth = j.at("depth").get<int>();
-  s.context_blocks = j.at("context_blocks").get<int>();
+  s.base_channels = integerAt<int>(j, "base_channels");
+  s.downsample = integerAt<int>(j, "downsample");
+  s.depth = integerAt<int>(j, "depth");
+  s.context_blocks = integerAt<int>(j, "context_blocks");
   s.dropout = j.at("dropout").get<double>();
-  s.waypoints = j.value("waypoints", s.waypoints);
+  s.waypoints = integerOr<int>(j, "waypoints", s.waypoints);
   s.waypoint_spacing_m = j.value("waypoint_spacing_m", s.waypoint_spacing_m);
   s.inputs.clear();
   for (const auto& name : j.at("inputs")) {
@@ -71,29 +96,31 @@ core::Expected<ModelCard> ModelCard::read(const std::filesystem::path& file) {
     auto spec = specFromJson(j.at("network"));
     if (!spec) return spec.status().withContext("model card " + file.string());
     c.network = *spec;
-    c.rows = j.at("grid").at("rows").get<int>();
-    c.cols = j.at("grid").at("cols").get<int>();
+    c.rows = integerAt<int>(j.at("grid"), "rows");
+    c.cols = integerAt<int>(j.at("grid"), "cols");
     c.resolution_m = j.at("grid").at("resolution_m").get<double>();
     c.normalisation = j.value("normalisation", c.normalisation);
     c.output = j.value("output", c.output);
     c.framework_version = j.value("framework_version", "");
-    c.parameters = j.value("parameters", 0L);
+    c.parameters = integerOr<std::int64_t>(j, "parameters", 0);
     if (j.contains("training")) {
       const auto& t = j.at("training");
       c.training.towns = t.value("towns", std::vector<std::string>{});
       c.training.validation_town = t.value("validation_town", "");
-      c.training.iterations = t.value("iterations", 0L);
-      c.training.samples = t.value("samples", 0L);
-      c.training.batch_size = t.value("batch_size", 0);
+      c.training.iterations = integerOr<std::int64_t>(t, "iterations", 0);
+      c.training.samples = integerOr<std::int64_t>(t, "samples", 0);
+      c.training.batch_size = integerOr<int>(t, "batch_size", 0);
       c.training.final_train_loss = t.value("final_train_loss", 0.0);
       c.training.final_val_loss = t.value("final_val_loss", 0.0);
       c.training.identity_val_loss = t.value("identity_val_loss", 0.0);
-      c.training.selected_iteration = t.value("selected_iteration", 0L);
+      c.training.selected_iteration = integerOr<std::int64_t>(t, "selected_iteration", 0);
       c.training.wall_s = t.value("wall_s", 0.0);
       c.training.samples_per_s = t.value("samples_per_s", 0.0);
       c.training.command = t.value("command", "");
     }
   } catch (const nlohmann::json::exception& e) {
+    return core::parseError("model card " + file.string() + ": " + e.what());
+  } catch (const std::out_of_range& e) {
     return core::parseError("model card " + file.string() + ": " + e.what());
   }
   if (c.rows < 1 || c.cols < 1 || !(c.resolution_m > 0)) {

@@ -1,6 +1,7 @@
 // FieldModel: loading a model and its card, inference on an observation, and the clear errors
 // for a missing or corrupt file, a card that does not fit the observation, and bad input.
 #include <fstream>
+#include <sstream>
 
 #include "learn_test_support.hpp"
 #include "orfield/learn/field_model.hpp"
@@ -79,6 +80,30 @@ TEST_F(FieldModelTest, CorruptCardIsAParseErrorNamingIt) {
   ASSERT_FALSE(m);
   EXPECT_EQ(m.status().code(), core::StatusCode::kParseError);
   EXPECT_NE(m.status().message().find("tiny.json"), std::string::npos);
+}
+
+// fuzz_model_card: a float where an integer belongs (depth 4e30) was a float-to-int conversion
+// (undefined behaviour); it is a parse error naming the key.
+TEST_F(FieldModelTest, AnIntegerFieldHoldingAHugeOrFractionalNumberIsAParseErrorNamingTheKey) {
+  auto card = ModelCard::read(ModelCard::cardPathFor(weights()));
+  ASSERT_TRUE(card) << card.status().message();
+  for (const char* depth : {"4e30", "3999999999999999999999999999999", "2.5", "-9999999999"}) {
+    std::ifstream in(ModelCard::cardPathFor(weights()));
+    std::stringstream text;
+    text << in.rdbuf();
+    in.close();
+    std::string json = text.str();
+    const auto at = json.find("\"depth\": ");
+    ASSERT_NE(at, std::string::npos) << json;
+    const auto end = json.find_first_of(",}", at);
+    json.replace(at, end - at, std::string("\"depth\": ") + depth);
+    const auto file = ModelCard::cardPathFor(weights()).parent_path() / "huge.json";
+    std::ofstream(file, std::ios::trunc) << json;
+    auto bad = ModelCard::read(file);
+    ASSERT_FALSE(bad) << depth;
+    EXPECT_EQ(bad.status().code(), core::StatusCode::kParseError) << depth;
+    EXPECT_NE(bad.status().message().find("'depth'"), std::string::npos) << bad.status().message();
+  }
 }
 
 TEST_F(FieldModelTest, AnotherGridIsRefusedNamingBoth) {
