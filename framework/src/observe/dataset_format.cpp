@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <bit>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -94,6 +95,13 @@ core::Expected<SampleTensors> readSample(const std::filesystem::path& json_file)
   SampleTensors t;
   try {
     const auto& shape = h.at("tensors").at(0).at("shape");
+    // Integers only: get<int>() of 4e30 would be a float-to-int conversion (undefined).
+    for (int k : {1, 2}) {
+      if (!shape.at(k).is_number_integer() || shape.at(k).get<std::int64_t>() < 1 ||
+          shape.at(k).get<std::int64_t>() > 20000)
+        return core::parseError(json_file.string() + ": tensors[0].shape[" + std::to_string(k) +
+                                "] = " + shape.at(k).dump() + ": not an integer in [1, 20000]");
+    }
     t.rows = shape.at(1).get<int>();
     t.cols = shape.at(2).get<int>();
   } catch (const std::exception& e) {

@@ -123,4 +123,21 @@ TEST(DatasetFormat, AHeaderThatIsNotAnObjectOrHasNonStringFieldsIsAnError) {
   std::filesystem::remove_all(dir);
 }
 
+// A shape of 4e30 or 2.5 was converted to int by get<int>() (undefined behaviour): it is an
+// error naming the shape entry.
+TEST(DatasetFormat, AShapeThatIsNotASmallPositiveIntegerIsAnErrorNamingIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "orfield_dataset_format_bad_shape";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "sample.json";
+  for (const char* rows : {"4e30", "2.5", "-3", "99999999999999999999"}) {
+    std::ofstream(file) << "{\"format\": \"orfield-sample-v1\", \"dtype\": \"float32\", \"data\": "
+                           "\"sample.bin\", \"tensors\": [{\"shape\": [6, "
+                        << rows << ", 2]}]}";
+    const auto r = readSample(file);
+    ASSERT_FALSE(r.hasValue()) << rows;
+    EXPECT_NE(r.status().message().find("shape[1]"), std::string::npos) << r.status().message();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
