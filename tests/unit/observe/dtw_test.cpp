@@ -11,6 +11,7 @@
 #include <random>
 
 #include "orfield/observe/route_window.hpp"
+#include "reference_dtw.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define ORFIELD_TEST_ASAN 1
@@ -25,49 +26,6 @@ namespace {
 using orfield::core::Path;
 using orfield::observe::dtwAlign;
 using orfield::observe::dtwAlignWithin;
-
-// The quadratic DTW (full cost matrix, one back-pointer per cell), as dtwAlign was before it was
-// bounded: the reference every budget must reproduce exactly.
-std::vector<std::size_t> quadraticDtw(const Path& a, const Path& b) {
-  const std::size_t n = a.size(), m = b.size();
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> cost(n, std::vector<double>(m, inf));
-  std::vector<std::vector<int>> step(n, std::vector<int>(m, 0));
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < m; ++j) {
-      const double c = (a.points[i] - b.points[j]).norm();
-      if (i == 0 && j == 0) {
-        cost[i][j] = c;
-        continue;
-      }
-      const double diag = i > 0 && j > 0 ? cost[i - 1][j - 1] : inf;
-      const double up = i > 0 ? cost[i - 1][j] : inf;
-      const double left = j > 0 ? cost[i][j - 1] : inf;
-      int s = 0;
-      double best = diag;
-      if (up < best) best = up, s = 1;
-      if (left < best) best = left, s = 2;
-      cost[i][j] = c + best;
-      step[i][j] = s;
-    }
-  }
-  std::vector<std::size_t> out(n, 0);
-  std::vector<double> closest(n, inf);
-  std::size_t i = n - 1, j = m - 1;
-  while (true) {
-    const double d = (a.points[i] - b.points[j]).norm();
-    if (d < closest[i]) closest[i] = d, out[i] = j;
-    if (i == 0 && j == 0) break;
-    const int s = i == 0 ? 2 : j == 0 ? 1 : step[i][j];
-    if (s == 0)
-      --i, --j;
-    else if (s == 1)
-      --i;
-    else
-      --j;
-  }
-  return out;
-}
 
 Path randomWalk(std::mt19937& rng, int points, bool ties) {
   std::normal_distribution<double> step(0.0, 1.0);
@@ -90,7 +48,7 @@ TEST(Dtw, EveryBudgetGivesTheQuadraticFormsResultOnRandomInput) {
   for (int trial = 0; trial < 300; ++trial) {
     const bool ties = trial % 2 == 1;
     const Path traj = randomWalk(rng, size(rng), ties), route = randomWalk(rng, size(rng), ties);
-    const auto expected = quadraticDtw(traj, route);
+    const auto expected = orfield::test::quadraticDtw(traj, route);
     for (const std::size_t budget : budgets) {
       ASSERT_EQ(dtwAlignWithin(traj, route, budget), expected)
           << "trial " << trial << ": " << traj.size() << " x " << route.size() << ", budget "

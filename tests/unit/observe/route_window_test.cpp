@@ -5,6 +5,7 @@
 #include <random>
 
 #include "orfield/observe/route_window.hpp"
+#include "reference_dtw.hpp"
 
 namespace {
 
@@ -57,49 +58,6 @@ TEST(RouteWindow, DtwAlignsATrajectoryToTheRoute) {
     EXPECT_NEAR(route.points[m[i]].x(), traj.points[i].x(), 1e-9);
 }
 
-// The straightforward DTW (one byte of back-pointer per cell), as dtwAlign was before its
-// back-pointers were packed two bits a cell (issue 16 item 7): the output must not change.
-std::vector<std::size_t> referenceDtw(const orfield::core::Path& a, const orfield::core::Path& b) {
-  const std::size_t n = a.size(), m = b.size();
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> cost(n, std::vector<double>(m, inf));
-  std::vector<std::vector<int>> step(n, std::vector<int>(m, 0));
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < m; ++j) {
-      const double c = (a.points[i] - b.points[j]).norm();
-      if (i == 0 && j == 0) {
-        cost[i][j] = c;
-        continue;
-      }
-      const double diag = i > 0 && j > 0 ? cost[i - 1][j - 1] : inf;
-      const double up = i > 0 ? cost[i - 1][j] : inf;
-      const double left = j > 0 ? cost[i][j - 1] : inf;
-      int s = 0;
-      double best = diag;
-      if (up < best) best = up, s = 1;
-      if (left < best) best = left, s = 2;
-      cost[i][j] = c + best;
-      step[i][j] = s;
-    }
-  }
-  std::vector<std::size_t> out(n, 0);
-  std::vector<double> closest(n, inf);
-  std::size_t i = n - 1, j = m - 1;
-  while (true) {
-    const double d = (a.points[i] - b.points[j]).norm();
-    if (d < closest[i]) closest[i] = d, out[i] = j;
-    if (i == 0 && j == 0) break;
-    const int s = i == 0 ? 2 : j == 0 ? 1 : step[i][j];
-    if (s == 0)
-      --i, --j;
-    else if (s == 1)
-      --i;
-    else
-      --j;
-  }
-  return out;
-}
-
 TEST(RouteWindow, DtwMatchesTheStraightforwardReferenceOnRandomInput) {
   std::mt19937 rng(16);
   std::uniform_int_distribution<int> size(1, 60);
@@ -119,7 +77,7 @@ TEST(RouteWindow, DtwMatchesTheStraightforwardReferenceOnRandomInput) {
                 : Eigen::Vector2d(step(rng), step(rng));
       route.points.push_back(q);
     }
-    ASSERT_EQ(dtwAlign(traj, route), referenceDtw(traj, route))
+    ASSERT_EQ(dtwAlign(traj, route), orfield::test::quadraticDtw(traj, route))
         << "trial " << trial << ": " << traj.size() << " x " << route.size();
   }
 }
