@@ -8,6 +8,7 @@
 
 #include "fuzz_input.hpp"
 #include "orfield/config/param_schema.hpp"
+#include "orfield/config/yaml_util.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace orfield;
@@ -16,12 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto schema = config::ParamSchema::parse(std::string(bytes.substr(0, nul)), "fuzz schema");
   if (!schema) return 0;
   (void)schema.value()->defaults();
-  YAML::Node values;
-  try {
-    values = YAML::Load(std::string(bytes.substr(std::min(nul + 1, bytes.size()))));
-  } catch (const YAML::Exception&) {
-    return 0;  // not YAML: the experiment loader reports it before any schema is consulted
-  }
-  (void)config::issuesToStatus(schema.value()->validate(values, "fuzz values", "params"));
+  // The values are read as every config is, by the loader (it refuses malformed YAML, repeated
+  // keys and keys that are not names before any schema is consulted).
+  const auto values = config::loadYamlString(
+      std::string(bytes.substr(std::min(nul + 1, bytes.size()))), "fuzz values");
+  if (!values) return 0;
+  (void)config::issuesToStatus(schema.value()->validate(*values, "fuzz values", "params"));
   return 0;
 }

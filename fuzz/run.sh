@@ -5,6 +5,10 @@
 # target with its input in BUILD/fuzz-artifacts/<target>-*; the script goes on with the next
 # target and exits 1 if any target failed. The log of each is BUILD/fuzz-logs/<target>.log; the
 # summary line (runs, seconds, corpus) of each is printed.
+# The mutation sequence is seeded by FUZZ_SEED (default 1), so a run is a reproducible prefix of
+# one sequence: a slower machine explores less of it, never something else, and a CI failure is
+# reproduced by running the same target with the same seed (and `make fuzz FUZZ_SEED=0` draws a
+# fresh seed for exploration). Every committed corpus file, past findings included, runs first.
 # Usage: fuzz/run.sh BUILD SECONDS [TARGET...]   (default: every folder of fuzz/corpus)
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -22,7 +26,7 @@ for t in "${targets[@]}"; do
   [ -x "$bin" ] || { echo "fuzz_$t: not built ($bin)"; failed+=("$t"); continue; }
   mkdir -p "$build/fuzz-corpus/$t"
   log="$build/fuzz-logs/$t.log"
-  nice -n 19 "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  nice -n 19 "$bin" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" \
     "$build/fuzz-corpus/$t" "fuzz/corpus/$t" >"$log" 2>&1
   rc=$?

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "orfield/config/yaml_util.hpp"
 #include "orfield/pipeline/plugin_check.hpp"
 
 namespace orfield::cli {
@@ -66,12 +67,12 @@ void runCheck(const CheckArgs& args, GlobalOptions& options) {
       std::cerr << "orfield plugins check: --param '" << kv << "' is not KEY=VALUE\n";
       throw Exit{2};
     }
-    try {
-      check.params[kv.substr(0, eq)] = YAML::Load(kv.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      std::cerr << "orfield plugins check: --param '" << kv << "': " << e.what() << "\n";
+    auto value = config::loadYamlString(kv.substr(eq + 1), "--param " + kv.substr(0, eq));
+    if (!value) {
+      std::cerr << "orfield plugins check: " << value.status().message() << "\n";
       throw Exit{2};
     }
+    check.params[kv.substr(0, eq)] = value.value();
   }
   check.config_dir = std::filesystem::current_path();
   check.max_frames = args.frames;

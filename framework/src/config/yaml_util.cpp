@@ -12,26 +12,33 @@ using core::Status;
 
 namespace {
 
-// yaml-cpp keeps both entries of a repeated key (lookups find the first, emitters write both), so
-// a repeated id would run one definition and record another: refuse it, naming both lines.
-Status checkNoDuplicateKeys(const YAML::Node& node, const std::string& origin) {
+// Every key of every mapping must be a name: a scalar, written once. yaml-cpp keeps both entries
+// of a repeated key (lookups find the first, emitters write both), so a repeated id would run one
+// definition and record another: refuse it, naming both lines. A complex key (`? [a, b]`, `? {a:
+// 1}`) or an empty one (`? `) names nothing a config can mean, and every reader converts keys to
+// strings, so it is refused here, once, rather than thrown from deep inside a reader.
+Status checkKeys(const YAML::Node& node, const std::string& origin) {
   if (node.IsSequence()) {
-    for (const YAML::Node& item : node) ORFIELD_RETURN_IF_ERROR(checkNoDuplicateKeys(item, origin));
+    for (const YAML::Node& item : node) ORFIELD_RETURN_IF_ERROR(checkKeys(item, origin));
   }
   if (!node.IsMap()) return Status::ok();
   std::vector<std::pair<std::string, YAML::Mark>> seen;
   for (const auto& kv : node) {
-    if (kv.first.IsScalar()) {
-      const std::string key = kv.first.Scalar();
-      for (const auto& [k, mark] : seen) {
-        if (k != key) continue;
-        return core::parseError(origin + ":" + std::to_string(kv.first.Mark().line + 1) +
-                                ": duplicate key '" + key + "' (first at line " +
-                                std::to_string(mark.line + 1) + ")");
-      }
-      seen.emplace_back(key, kv.first.Mark());
+    const std::string line = std::to_string(kv.first.Mark().line + 1);
+    if (!kv.first.IsScalar()) {
+      const char* what = kv.first.IsMap()        ? "a mapping"
+                         : kv.first.IsSequence() ? "a list"
+                                                 : "empty";
+      return core::parseError(origin + ":" + line + ": a key must be a name, this one is " + what);
     }
-    ORFIELD_RETURN_IF_ERROR(checkNoDuplicateKeys(kv.second, origin));
+    const std::string key = kv.first.Scalar();
+    for (const auto& [k, mark] : seen) {
+      if (k != key) continue;
+      return core::parseError(origin + ":" + line + ": duplicate key '" + key +
+                              "' (first at line " + std::to_string(mark.line + 1) + ")");
+    }
+    seen.emplace_back(key, kv.first.Mark());
+    ORFIELD_RETURN_IF_ERROR(checkKeys(kv.second, origin));
   }
   return Status::ok();
 }
@@ -41,7 +48,7 @@ Status checkNoDuplicateKeys(const YAML::Node& node, const std::string& origin) {
 Expected<YAML::Node> loadYamlString(const std::string& text, const std::string& origin) {
   try {
     YAML::Node node = YAML::Load(text);
-    ORFIELD_RETURN_IF_ERROR(checkNoDuplicateKeys(node, origin));
+    ORFIELD_RETURN_IF_ERROR(checkKeys(node, origin));
     return node;
   } catch (const YAML::Exception& e) {
     std::string where = origin;

@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "orfield/config/yaml_util.hpp"
 #include "orfield/eval/coverage.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
@@ -477,8 +478,10 @@ core::Expected<int> mergeDriveRuns(const std::vector<fs::path>& dirs, const fs::
   auto info = readRunInfo(dirs.front());
   if (!info) return info.status();
   ORFIELD_RETURN_IF_ERROR(writeRunInfo(out_dir, info.value()));
+  auto loaded = config::loadYamlFile(config);
+  if (!loaded) return loaded.status();
   try {
-    const YAML::Node root = YAML::LoadFile(config.string());
+    const YAML::Node& root = loaded.value();
     auto settings = DriveSettings::fromYaml(root["drive"], dirs.front());
     if (!settings) return settings.status().withContext(config.string());
     const long long seed = root["driver"]["seed"] ? root["driver"]["seed"].as<long long>() : -1;

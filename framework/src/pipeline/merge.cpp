@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "orfield/config/yaml_util.hpp"
 #include "orfield/pipeline/evaluation_settings.hpp"
 #include "orfield/pipeline/folder_lock.hpp"
 #include "orfield/pipeline/result_record.hpp"
@@ -71,8 +72,10 @@ core::Expected<MergeSummary> mergeRuns(const std::vector<fs::path>& dirs, const 
   EvaluationSettings settings;
   const fs::path config = dirs.front() / "config.yaml";
   if (fs::exists(config)) {
+    auto loaded = config::loadYamlFile(config);
+    if (!loaded) return loaded.status();
     try {
-      const YAML::Node root = YAML::LoadFile(config.string());
+      const YAML::Node& root = loaded.value();
       auto s = EvaluationSettings::fromYaml(root["evaluation"]);
       if (!s) return s.status().withContext(config.string());
       settings = s.value();

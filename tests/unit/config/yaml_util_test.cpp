@@ -32,6 +32,24 @@ TEST(YamlUtil, ARepeatedKeyIsAnErrorNamingBothLines) {
   EXPECT_TRUE(loadYamlString("a: {x: 1}\nb: {x: 2}\n", "ok.yaml").hasValue());
 }
 
+TEST(YamlUtil, AKeyThatIsNotANameIsAnErrorNamingItsLine) {
+  // Found by fuzz_param_schema: `? ` with nothing after it is an empty key, and every reader's
+  // kv.first.as<std::string>() threw from deep inside validation.
+  const auto empty = loadYamlString("a: 1\n? \n", "k.yaml");
+  ASSERT_FALSE(empty.hasValue());
+  // (yaml-cpp marks an empty key where the next token starts, here line 3.)
+  EXPECT_NE(empty.status().message().find("k.yaml:3: a key must be a name, this one is empty"),
+            std::string::npos)
+      << empty.status().message();
+  const auto list = loadYamlString("params:\n  ? [a, b]\n  : 1\n", "k.yaml");
+  ASSERT_FALSE(list.hasValue());
+  EXPECT_NE(list.status().message().find("k.yaml:2: a key must be a name, this one is a list"),
+            std::string::npos)
+      << list.status().message();
+  EXPECT_FALSE(loadYamlString("- {? {x: 1} : 2}\n", "k.yaml").hasValue());
+  EXPECT_TRUE(loadYamlString("? a\n: 1\n'quoted key': 2\n3: 4\n", "k.yaml").hasValue());
+}
+
 TEST(YamlUtil, MissingAndEmptyFilesAreClearErrors) {
   auto missing = loadYamlFile("/nonexistent/experiment.yaml");
   EXPECT_EQ(missing.status().code(), core::StatusCode::kNotFound);

@@ -15,7 +15,8 @@ namespace orfield::config {
 // Parses a YAML file; errors name the file, line and column (1-based), as loadYamlString.
 ORFIELD_API core::Expected<YAML::Node> loadYamlFile(const std::filesystem::path& file);
 // Parses YAML text; `origin` stands in for the file name in errors. A key repeated in one mapping
-// is an error naming both lines (yaml-cpp would keep both and find the first).
+// is an error naming both lines (yaml-cpp would keep both and find the first), and so is a key that
+// is not a name (a complex `? [a, b]` key, or an empty one): every key of the result is a scalar.
 ORFIELD_API core::Expected<YAML::Node> loadYamlString(const std::string& text,
                                                       const std::string& origin);
 
