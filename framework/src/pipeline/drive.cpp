@@ -477,6 +477,15 @@ core::Expected<int> mergeDriveRuns(const std::vector<fs::path>& dirs, const fs::
   fs::copy_file(config, out_dir / "config.yaml", fs::copy_options::overwrite_existing, ec);
   auto info = readRunInfo(dirs.front());
   if (!info) return info.status();
+  std::vector<RunSelection> selections;
+  for (const fs::path& dir : dirs) {
+    auto run = readRunInfo(dir);
+    if (!run) return run.status();
+    selections.push_back(run->provenance.selection);
+  }
+  std::string missing;
+  info->provenance.selection = mergeSelections(selections, &missing);
+  if (!missing.empty()) logger->warn("merge: {}", missing);
   ORFIELD_RETURN_IF_ERROR(writeRunInfo(out_dir, info.value()));
   auto loaded = config::loadYamlFile(config);
   if (!loaded) return loaded.status();

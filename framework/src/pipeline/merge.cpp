@@ -29,9 +29,11 @@ core::Expected<MergeSummary> mergeRuns(const std::vector<fs::path>& dirs, const 
   MergeSummary summary;
   std::optional<RunInfo> info;
   std::vector<ResultRecord> records;
+  std::vector<RunSelection> selections;
   for (const fs::path& dir : dirs) {
     auto run = readRunInfo(dir);
     if (!run) return run.status();
+    selections.push_back(run->provenance.selection);
     if (!info) {
       info = run.value();
     } else if (run->pairs != info->pairs || run->definition != info->definition ||
@@ -85,8 +87,12 @@ core::Expected<MergeSummary> mergeRuns(const std::vector<fs::path>& dirs, const 
     std::error_code ec;
     fs::copy_file(config, out_dir / "config.yaml", fs::copy_options::overwrite_existing, ec);
   }
+  std::string missing;
+  info->provenance.selection = mergeSelections(selections, &missing);
+  if (!missing.empty()) logger->warn("merge: {}", missing);
   info->notes.clear();
   info->notes.push_back("merged from " + std::to_string(dirs.size()) + " run folders");
+  if (!missing.empty()) info->notes.push_back(missing);
   ORFIELD_RETURN_IF_ERROR(writeRecordFiles(out_dir, records, info->definition));
   ORFIELD_RETURN_IF_ERROR(writeRunInfo(out_dir, info.value()));
   auto fused = writeSequencePictures(out_dir, records, info.value(), settings);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -150,6 +151,51 @@ RunSelection runSelection(const FrameSelection& frames, const Shard& shard,
   s.shard = std::to_string(shard.index) + "/" + std::to_string(shard.count);
   s.only = only;
   return s;
+}
+
+namespace {
+
+// "I/N" -> (I, N); (-1, -1) when it is not that form.
+std::pair<int, int> parseShard(const std::string& text) {
+  int index = -1, count = -1;
+  char slash = 0;
+  std::istringstream in(text);
+  if (!(in >> index >> slash >> count) || slash != '/' || !in.eof()) return {-1, -1};
+  return {index, count};
+}
+
+}  // namespace
+
+RunSelection mergeSelections(const std::vector<RunSelection>& shards, std::string* missing) {
+  const auto say = [&](const std::string& line) {
+    if (missing) *missing = line;
+  };
+  if (shards.empty()) return {};
+  RunSelection out = shards.front();
+  const int count = parseShard(out.shard).second;
+  std::vector<int> seen(static_cast<std::size_t>(std::max(count, 0)), 0);
+  for (const RunSelection& s : shards) {
+    const auto [index, n] = parseShard(s.shard);
+    if (s.frames != out.frames || s.only != out.only || n != count || index < 0 || index >= n) {
+      say("the folders were run with different selections (" + selectionFlags(out) + " and " +
+          selectionFlags(s) + "); the first is recorded");
+      return out;
+    }
+    ++seen[static_cast<std::size_t>(index)];
+  }
+  std::string have, lacking;
+  for (int i = 0; i < count; ++i) {
+    const std::string id = std::to_string(i);
+    if (seen[static_cast<std::size_t>(i)] > 0) have += (have.empty() ? "" : ",") + id;
+    if (seen[static_cast<std::size_t>(i)] == 0) lacking += (lacking.empty() ? "" : ", ") + id;
+  }
+  if (lacking.empty()) {
+    out.shard = "0/1";
+  } else {
+    out.shard = have + "/" + std::to_string(count);
+    say("shard " + lacking + " of " + std::to_string(count) + " not merged");
+  }
+  return out;
 }
 
 std::string selectionFlags(const RunSelection& selection) {

@@ -306,6 +306,37 @@ TEST_F(AblationTest, ShardsMergeIntoTheSingleRun) {
   EXPECT_EQ(m->duplicates, 0u);
   EXPECT_EQ(resultColumns(root_ / "merged"), resultColumns(root_ / "single"));
   EXPECT_TRUE(fs::exists(root_ / "merged" / "summary.md"));
+  // Every shard merged: the folder records the single run's selection, so re-running its
+  // config.yaml with the recorded flags reproduces it.
+  auto merged = readRunInfo(root_ / "merged");
+  ASSERT_TRUE(merged.hasValue()) << merged.status().message();
+  EXPECT_EQ(merged->provenance.selection.shard, "0/1");
+  EXPECT_EQ(merged->provenance.selection, readRunInfo(root_ / "single")->provenance.selection);
+  // Two of three: recorded as such, and the missing shard is named.
+  fs::create_directories(root_ / "partial");
+  ASSERT_TRUE(mergeRuns({root_ / "shard2", root_ / "shard0"}, root_ / "partial", logger_));
+  EXPECT_EQ(readRunInfo(root_ / "partial")->provenance.selection.shard, "0,2/3");
+}
+
+TEST(MergeSelections, ShardsOfOneSelectionAreTheWholeRunOrNameWhatIsMissing) {
+  const auto shard = [](const std::string& s) {
+    RunSelection r;
+    r.frames = "0:8:1";
+    r.only = {"Bez"};
+    r.shard = s;
+    return r;
+  };
+  std::string missing;
+  EXPECT_EQ(mergeSelections({shard("1/3"), shard("0/3"), shard("2/3")}, &missing).shard, "0/1");
+  EXPECT_EQ(missing, "");
+  EXPECT_EQ(mergeSelections({shard("0/4"), shard("3/4")}, &missing).shard, "0,3/4");
+  EXPECT_EQ(missing, "shard 1, 2 of 4 not merged");
+  RunSelection other = shard("1/3");
+  other.frames = "0:4:1";
+  const RunSelection kept = mergeSelections({shard("0/3"), other}, &missing);
+  EXPECT_EQ(kept, shard("0/3"));
+  EXPECT_NE(missing.find("different selections"), std::string::npos) << missing;
+  EXPECT_EQ(mergeSelections({shard("0/1")}).shard, "0/1");
 }
 
 TEST_F(AblationTest, MergeRefusesFoldersOfDifferentAblations) {

@@ -46,6 +46,13 @@ struct Provenance {
 ORFIELD_API RunSelection runSelection(const FrameSelection& frames, const Shard& shard,
                                       const std::vector<std::string>& only);
 
+// The selection of a folder merged from shard folders of these selections: with the same
+// frames and `--only`, shards 0..N-1 of one N, each once, are the whole run ("0/1"); a subset is
+// recorded as "I,J/N" and `missing` (when given) gets a line naming the shards left out. Differing
+// frames, `--only` or shard counts keep the first selection and say so in `missing`.
+ORFIELD_API RunSelection mergeSelections(const std::vector<RunSelection>& shards,
+                                         std::string* missing = nullptr);
+
 // The selection as `orfield ablate` flags, e.g. "--frames 0:6:1 --shard 0/1 --only Gr Ne/RRT".
 ORFIELD_API std::string selectionFlags(const RunSelection& selection);
 
