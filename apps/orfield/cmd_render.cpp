@@ -1,13 +1,14 @@
-// `orfield render`: pictures of one frame of a recorded sequence: the BEV, the free space and
-// every configured field source (HSV with arrows, route and curve drawn over it).
+// `orfield render`: panels of one frame of a recorded sequence (pipeline/render_frame.hpp): the
+// BEV, the free space and every configured field source, each with its title (sequence, frame,
+// what), legend, direction key and scale bar.
 #include <iomanip>
 #include <iostream>
 
 #include "command.hpp"
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/observe/observer.hpp"
-#include "orfield/observe/render.hpp"
 #include "orfield/observe/sequence_frame.hpp"
+#include "orfield/pipeline/render_frame.hpp"
 
 namespace orfield::cli {
 namespace {
@@ -43,8 +44,10 @@ void setup(CLI::App& app, GlobalOptions& options) {
       "Examples:\n"
       "  orfield render --sequence ../shared/data/kitti/sequences/00 --frame 0 --out /tmp/r\n"
       "  orfield render --sequence data/sim/00 --frame 40 --config my_fields.yaml\n"
-      "Writes bev.png, free_space.png, full_free_space.png and field_<id>.png. Without\n"
-      "guidance_osm.txt the route is the driven trajectory.");
+      "Writes bev.png, free_space.png, full_free_space.png and field_<id>.png, each a panel\n"
+      "titled \"seq NN | frame F | ...\" with its legend, direction key (forward arrow or the\n"
+      "field hue wheel) and a scale bar. Without guidance_osm.txt the route is the driven\n"
+      "trajectory.");
   render->callback([&options, opt] {
     auto host = makeHost(options, makeCliLogger(options));
     (void)host->scan();
@@ -81,13 +84,14 @@ void setup(CLI::App& app, GlobalOptions& options) {
       std::cerr << frame.status().message() << "\n";
       throw Exit{1};
     }
+    const pipeline::FrameLabel label{frame->sequence, frame->index, {}};
     observe::Observer observer(*params);
     auto obs = observer.observe(std::make_shared<core::Frame>(std::move(frame.value())));
     if (!obs) {
       std::cerr << obs.status().message() << "\n";
       throw Exit{1};
     }
-    auto result = observe::renderObservation(*obs, *fields, opt->out);
+    auto result = pipeline::renderFrame(*obs, *fields, opt->out, label);
     if (!result) {
       std::cerr << result.status().message() << "\n";
       throw Exit{1};

@@ -27,7 +27,9 @@ core::Expected<core::Frame> loadSequenceFrame(const io::KittiSequence& seq, std:
                                                            std::to_string(seq.size()));
   }
   core::Frame frame;
-  frame.sequence = seq.dir().filename().string();
+  // The folder's last component ("…/sequences/00/" names "00" too).
+  const auto& dir = seq.dir();
+  frame.sequence = (dir.filename().empty() ? dir.parent_path() : dir).filename().string();
   frame.index = static_cast<std::int64_t>(index);
   frame.stamp_s =
       index < seq.times().size() ? seq.times()[index] : 0.1 * static_cast<double>(index);

@@ -24,7 +24,6 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/field_set.cpp
   ${CMAKE_CURRENT_LIST_DIR}/picture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/picture_palette.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/render.cpp
   ${CMAKE_CURRENT_LIST_DIR}/field_source_common.cpp
 )
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

@@ -15,6 +15,7 @@
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/picture.hpp"
 #include "orfield/observe/picture_palette.hpp"
+#include "orfield/pipeline/frame_panels.hpp"
 #include "orfield/plan/plan_picture.hpp"
 
 namespace fs = std::filesystem;
@@ -22,38 +23,15 @@ namespace fs = std::filesystem;
 namespace orfield::pipeline {
 namespace {
 
-constexpr int kPanelScale = 2;  // panel pixels per grid cell
 const observe::Rgb kBlack = {0, 0, 0};
 const observe::Rgb kWhite = {255, 255, 255};
 const observe::Rgb kCurveGrey = {200, 200, 200};
 const observe::Rgb kFreeGreen = {70, 120, 70};
 
-// Overlays of the field and plan panels: free-space edge (black cells), OSM route window (dashed
-// white on black), ground truth (black on white), in that order.
-void drawContext(eval::GridCanvas* canvas, const core::Observation& obs, const core::Path& truth,
-                 std::vector<eval::LegendEntry>* legend) {
-  if (obs.free_space) {
-    eval::drawMaskEdge(canvas, *obs.free_space, kBlack);
-    legend->push_back({"free-space edge", kBlack, eval::LineStyle::kCross});
-  }
-  eval::drawEgoPathOutlined(canvas, obs.route_window, kWhite, kBlack, 2, true);
-  legend->push_back({"OSM route window", kWhite, eval::LineStyle::kOutlined});
-  if (truth.size() >= 2) {
-    eval::drawEgoPathOutlined(canvas, truth, kBlack, kWhite, 3);
-    legend->push_back({"ground truth", kBlack, eval::LineStyle::kSolid});
-  }
-}
-
 std::string fmtMetres(double m) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g m", m);
   return buf;
-}
-
-std::string titleOf(const std::string& sequence, std::int64_t frame, const std::string& what,
-                    const std::string& category) {
-  return "seq " + sequence + " | frame " + std::to_string(frame) + " | " + what +
-         (category.empty() ? "" : " | " + category);
 }
 
 std::string frameTag(const std::string& sequence, std::int64_t frame) {
@@ -121,7 +99,7 @@ core::Status drawPathsPanel(const fs::path& dir, const std::string& tag,
   const std::string category = rows.empty() ? std::string() : rows.front().category;
   const std::string sequence = rows.empty() ? std::string() : rows.front().sequence;
   const std::int64_t frame = rows.empty() ? 0 : rows.front().frame;
-  text.title = titleOf(sequence, frame, "every method's path over the BEV", category);
+  text.title = panelTitle({sequence, frame, category}, "every method's path over the BEV");
   text.key = eval::DirectionKey::kForward;
   ORFIELD_RETURN_IF_ERROR(observe::writePng(dir / (tag + "_paths.png"),
                                             eval::composePanel(canvas.image, canvas.view, text)));
@@ -192,21 +170,19 @@ void RunViz::drawPlanPanel(const std::string& tag, const core::Observation& obs,
   auto picture = plan::planPicture(field ? *field : zero, result, {}, options);
   if (!picture) return note(picture.status().withContext(png.string()));
   eval::GridCanvas canvas = eval::gridCanvas(std::move(picture.value()), obs.geometry, kPanelScale);
-  drawContext(&canvas, obs, truth, &text.legend);
+  drawPanelContext(&canvas, obs, truth, &text.legend);
   // The plan again on top, so the context lines never hide it.
   eval::drawEgoPathOutlined(&canvas, result.path, options.path_colour, kBlack, 4);
-  // The ego (forward = the panel's +y) on top of everything.
-  eval::drawMapArrow(&canvas.image, canvas.view, {0.0, 0.0}, M_PI / 2, kBlack, 26, 6);
-  eval::drawMapArrow(&canvas.image, canvas.view, {0.0, 0.0}, M_PI / 2, {255, 255, 0}, 24, 3);
   text.legend.push_back({method + " plan", options.path_colour, eval::LineStyle::kOutlined});
   if (!result.debug.tree.empty())
     text.legend.push_back({"tree", kWhite, eval::LineStyle::kOutlined});
   if (!result.debug.candidates.empty()) {
     text.legend.push_back({"candidates", kCurveGrey, eval::LineStyle::kOutlined});
   }
-  text.legend.push_back({"ego, forward", {255, 255, 0}, eval::LineStyle::kOutlined});
+  // The ego (forward = the panel's +y) on top of everything.
+  drawEgoArrow(&canvas, &text.legend);
   text.title =
-      titleOf(row.sequence, row.frame, method + (field ? "" : " (no field)"), row.category);
+      panelTitle({row.sequence, row.frame, row.category}, method + (field ? "" : " (no field)"));
   text.key = field ? eval::DirectionKey::kFieldDirection : eval::DirectionKey::kForward;
   note(observe::writePng(png, eval::composePanel(canvas.image, canvas.view, text)));
 }
@@ -218,17 +194,9 @@ void RunViz::drawFrameImpl(const std::string& sequence, std::int64_t frame,
   const std::string tag = frameTag(sequence, frame);
   const std::string category = rows.empty() ? std::string() : rows.front().category;
   for (const auto& [id, field] : fields) {
-    eval::GridCanvas canvas =
-        eval::gridCanvas(observe::fieldPicture(*field, 20, kPanelScale), obs.geometry, kPanelScale);
-    eval::PanelText text;
-    eval::drawEgoPath(&canvas, obs.curve, kCurveGrey, 1);
-    text.legend.push_back({"route curve", kCurveGrey, eval::LineStyle::kOutlined});
-    drawContext(&canvas, obs, truth, &text.legend);
-    text.legend.push_back({"field arrows", kBlack, eval::LineStyle::kSolid});
-    text.title = titleOf(sequence, frame, "field " + id, category);
-    text.key = eval::DirectionKey::kFieldDirection;
-    note(observe::writePng(dir_ / (tag + "_field_" + fileSafe(id) + ".png"),
-                           eval::composePanel(canvas.image, canvas.view, text)));
+    note(observe::writePng(
+        dir_ / (tag + "_field_" + fileSafe(id) + ".png"),
+        composed(fieldPanel({sequence, frame, category}, id, *field, obs, truth))));
   }
   for (const PendingPlan& p : pending_) drawPlanPanel(tag, obs, truth, p.row, p.field, p.result);
   pending_.clear();

@@ -13,7 +13,8 @@ orfield_add_test(observe_test SOURCES
   training_labels_test.cpp
   field_source_common_test.cpp
   field_hot_paths_test.cpp
-  picture_palette_test.cpp)
+  picture_palette_test.cpp
+  sequence_frame_test.cpp)
 orfield_add_test(field_sources_kitti_test SOURCES field_sources_kitti_test.cpp)
 target_include_directories(field_sources_kitti_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/fields)
 orfield_add_test(dataset_shard_test SOURCES dataset_shard_test.cpp)
