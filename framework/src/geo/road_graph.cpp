@@ -10,6 +10,8 @@
 #include <limits>
 #include <unordered_map>
 
+#include "../io/markup_escape.hpp"
+
 namespace orfield::geo {
 namespace {
 
@@ -52,29 +54,6 @@ struct Collector : public osmium::handler::Handler {
     if (r.refs.size() >= 2) ways.push_back(std::move(r));
   }
 };
-
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -257,7 +236,7 @@ core::Expected<std::string> writeOsmXml(const RoadGraph& graph) {
                     static_cast<long long>(node_id(n)));
       out += buf;
     }
-    out += "    <tag k=\"highway\" v=\"" + xmlEscape(w.highway) + "\"/>\n";
+    out += "    <tag k=\"highway\" v=\"" + io::escapeMarkup(w.highway) + "\"/>\n";
     if (w.lanes > 0) out += "    <tag k=\"lanes\" v=\"" + std::to_string(w.lanes) + "\"/>\n";
     if (w.oneway) out += "    <tag k=\"oneway\" v=\"yes\"/>\n";
     out += "  </way>\n";

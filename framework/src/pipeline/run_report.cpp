@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "../io/markup_escape.hpp"
 #include "orfield/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
@@ -12,28 +13,7 @@ namespace fs = std::filesystem;
 namespace orfield::pipeline {
 namespace {
 
-std::string escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string escape(std::string_view s) { return io::escapeMarkup(s); }
 
 // Escaped text with **bold** and `code` spans.
 std::string inlineHtml(std::string_view s) {
