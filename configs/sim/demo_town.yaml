@@ -1,15 +1,16 @@
 # The town of `make demo` (configs/ablation/demo_manoeuvres.yaml): the European core of
-# configs/sim/european.yaml on short blocks (35 m instead of 70 m, 220 m square, a 10 m
-# roundabout), so a few hundred frames of a drive hold straight roads, left and right turns and
-# the roundabout's U-turn-like loop, and every manoeuvre category of the summary gets frames.
+# configs/sim/european.yaml on short blocks (30 m instead of 70 m, 200 m square), more diagonal
+# roads (their acute junctions make right turns sharper than 135 deg: uturn_right) and two 10 m
+# roundabouts (their counter-clockwise rings: uturn_left), so a few hundred frames of a drive hold
+# straight roads, left and right turns and both U-turn categories of the summary.
 sequence: "00"
 frames: 200
 seed: 1
 anchor: {lat_deg: 49.0114, lon_deg: 8.4165}   # Karlsruhe (KITTI)
 town:
   style: european
-  size_m: 220.0
-  block_m: 35
+  size_m: 200.0
+  block_m: 30
   junction_jitter_m: 5.0
   lane_width_m: 3.0
   lanes_min: 1
@@ -20,10 +21,10 @@ town:
   sidewalk_width_m: 2.5
   curb_height_m: 0.15
   edge_drop_probability: 0.15
-  diagonal_probability: 0.1
+  diagonal_probability: 0.3
   curve_probability: 0.3
   curve_bulge_m: 10.0
-  roundabouts: 1                # an inner junction becomes a one-way ring
+  roundabouts: 2                # two inner junctions become one-way rings
   roundabout_radius_m: 10.0
   setback_min_m: 0.3
   setback_max_m: 1.5

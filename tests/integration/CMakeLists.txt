@@ -26,6 +26,8 @@ add_test(NAME cli.run_folder_config_reruns_from_anywhere
 set_tests_properties(cli.run_folder_config_reruns_from_anywhere PROPERTIES TIMEOUT 600)
 add_test(NAME cli.rough_edges_exit_codes_suggestions_frames_examples
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" cli_rough_edges "${_cli}")
+add_test(NAME cli.demo_covers_every_category
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" demo_categories "${_cli}")
 add_test(NAME build.no_march_native_in_compile_commands
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" no_march_native
                  "${PROJECT_BINARY_DIR}/compile_commands.json")
@@ -36,7 +38,7 @@ set_tests_properties(
   cli.run_writes_a_run_folder cli.help_shows_worked_examples build.no_march_native_in_compile_commands
   cli.ablate_writes_results_and_resumes cli.ablate_rejects_bad_input_with_clear_errors
   cli.drive_smoke_writes_the_report_and_resumes cli.run_folder_config_reruns_from_anywhere
-  cli.rough_edges_exit_codes_suggestions_frames_examples
+  cli.rough_edges_exit_codes_suggestions_frames_examples cli.demo_covers_every_category
   PROPERTIES WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
 # A one-node Slurm cluster on loopback (slurm_test.sh): skipped with the reason where Slurm
 # cannot run (no slurm-wlm/munge, not root), which ORFIELD_REQUIRE_SLURM=1 makes a failure.

@@ -199,6 +199,21 @@ case "$case_name" in
       (cd "$tmp" && "$cli" ${line#orfield } >/dev/null) || fail "the example '$line' failed"
     done < <("$cli" osm info --help | sed -n 's/^  \(orfield .*\)$/\1/p')
     ;;
+  demo_categories)
+    # Issue 15 item 9: the demo's drive holds every manoeuvre category, so its summary's
+    # per-category rows tell the methods apart. One cheap method on every third frame of the
+    # demo's selection (scripts/demo.sh: --frames 0:600) is enough to see the categories.
+    config=configs/ablation/demo_manoeuvres.yaml
+    grep -q '^frames=0:600 ' scripts/demo.sh || fail "scripts/demo.sh no longer runs --frames 0:600"
+    "$cli" ablate "$config" --only IOr/Bez --frames 0:600:3 --out "$tmp/demo" --log-level warn \
+      >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "the demo config did not run"; }
+    table=$(sed -n '/^## By category at 20 m/,/^| all /p' "$tmp/demo/summary.md")
+    for c in keep_straight turn_left turn_right uturn_left uturn_right; do
+      n=$(awk -F'|' -v c=" $c " '$2 == c {gsub(/ /, "", $3); print $3}' <<<"$table")
+      echo "$c: ${n:-missing} frames"
+      [ -n "$n" ] && [ "$n" -gt 0 ] || { echo "$table"; fail "the demo has no $c frame"; }
+    done
+    ;;
   no_march_native)
     [ -f "$cli" ] || fail "no $cli"
     flag="-march=""native"  # spelled in two parts so that repository greps for the flag stay clean
