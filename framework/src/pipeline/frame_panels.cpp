@@ -5,12 +5,7 @@
 namespace orfield::pipeline {
 namespace {
 
-const observe::Rgb kBlack = {0, 0, 0};
-const observe::Rgb kWhite = {255, 255, 255};
-const observe::Rgb kCurveGrey = {200, 200, 200};
-const observe::Rgb kEgoYellow = {255, 255, 0};
-const observe::Rgb kFreeGreen = {70, 120, 70};
-const observe::Rgb kNotFree = {35, 35, 35};
+using namespace panel_colour;  // NOLINT: the overlay colours
 
 // A panel whose body is a one-pixel-per-cell picture of the observation's grid.
 FramePanel panelOf(const observe::RgbImage& cells, const core::Observation& obs) {

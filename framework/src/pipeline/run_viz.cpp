@@ -23,10 +23,7 @@ namespace fs = std::filesystem;
 namespace orfield::pipeline {
 namespace {
 
-const observe::Rgb kBlack = {0, 0, 0};
-const observe::Rgb kWhite = {255, 255, 255};
-const observe::Rgb kCurveGrey = {200, 200, 200};
-const observe::Rgb kFreeGreen = {70, 120, 70};
+using namespace panel_colour;  // NOLINT: the overlay colours
 
 std::string fmtMetres(double m) {
   char buf[32];

@@ -23,6 +23,16 @@ namespace orfield::pipeline {
 
 inline constexpr int kPanelScale = 2;  // panel pixels per grid cell
 
+// The overlay colours of every panel (RGB).
+namespace panel_colour {
+inline constexpr observe::Rgb kBlack = {0, 0, 0};
+inline constexpr observe::Rgb kWhite = {255, 255, 255};
+inline constexpr observe::Rgb kCurveGrey = {200, 200, 200};  // the route curve
+inline constexpr observe::Rgb kEgoYellow = {255, 255, 0};
+inline constexpr observe::Rgb kFreeGreen = {70, 120, 70};  // free cells of a mask body
+inline constexpr observe::Rgb kNotFree = {35, 35, 35};
+}  // namespace panel_colour
+
 // What a panel's title names: the frame and, when known, its manoeuvre category.
 struct FrameLabel {
   std::string sequence;  // e.g. "00"
