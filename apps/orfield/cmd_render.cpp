@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "orfield/config/yaml_util.hpp"
+#include "orfield/eval/category.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/sequence_frame.hpp"
 #include "orfield/pipeline/render_frame.hpp"
@@ -84,13 +85,14 @@ void setup(CLI::App& app, GlobalOptions& options) {
       std::cerr << frame.status().message() << "\n";
       throw Exit{1};
     }
-    const pipeline::FrameLabel label{frame->sequence, frame->index, {}};
+    pipeline::FrameLabel label{frame->sequence, frame->index, {}};
     observe::Observer observer(*params);
     auto obs = observer.observe(std::make_shared<core::Frame>(std::move(frame.value())));
     if (!obs) {
       std::cerr << obs.status().message() << "\n";
       throw Exit{1};
     }
+    label.category = eval::observationCategory(*obs);
     auto result = pipeline::renderFrame(*obs, *fields, opt->out, label);
     if (!result) {
       std::cerr << result.status().message() << "\n";

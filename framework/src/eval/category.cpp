@@ -46,4 +46,10 @@ Category categorizeRoute(const core::Path& route, std::size_t ego_index, double 
   return categorizeHeadingChange(delta);
 }
 
+std::string observationCategory(const core::Observation& observation) {
+  if (observation.route_window.size() < 2) return "unknown";
+  return std::string(
+      categoryName(categorizeRoute(observation.route_window, observation.route_matched)));
+}
+
 }  // namespace orfield::eval

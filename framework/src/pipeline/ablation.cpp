@@ -151,10 +151,7 @@ class FrameEvaluator {
   void evaluateObservation(const core::Frame& frame, const core::Observation& obs,
                            const core::Pose2& ego, const PoseHistory& past, double observe_ms,
                            std::vector<ResultRecord>* rows) {
-    const std::string category = obs.route_window.size() >= 2
-                                     ? std::string(eval::categoryName(eval::categorizeRoute(
-                                           obs.route_window, obs.route_matched)))
-                                     : "unknown";
+    const std::string category = eval::observationCategory(obs);
     core::Path truth;
     if (setup_.settings.metrics_enabled) {
       truth = cutGroundTruth(past.poses(), ego, frame.ground_truth->future_ego,

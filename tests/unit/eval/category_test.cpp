@@ -43,5 +43,15 @@ TEST(Category, DegenerateRoutesKeepStraight) {
   EXPECT_EQ(categorizeRoute(core::Path{}, 0), Category::kKeepStraight);
 }
 
+TEST(Category, AnObservationIsNamedByItsRouteWindowAtTheMatchedPoint) {
+  core::Observation obs;
+  EXPECT_EQ(observationCategory(obs), "unknown");  // no route window
+  obs.route_window = road(-M_PI / 2);
+  obs.route_matched = 20;
+  EXPECT_EQ(observationCategory(obs), "turn_right");
+  obs.route_window = road(0.95 * M_PI);
+  EXPECT_EQ(observationCategory(obs), "uturn_left");
+}
+
 }  // namespace
 }  // namespace orfield::eval

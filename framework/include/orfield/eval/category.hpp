@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
+#include "orfield/core/observation.hpp"
 #include "orfield/core/path.hpp"
 #include "orfield/export.hpp"
 
@@ -21,6 +23,10 @@ ORFIELD_API std::string_view categoryName(Category category);  // "keep_straight
 // ego to the last RDP segment. Windows with fewer than two distinct points keep straight.
 ORFIELD_API Category categorizeRoute(const core::Path& route_window, std::size_t ego_index,
                                      double rdp_epsilon_m = 1.0);
+
+// The category name of an observation's route window at its matched point, as every result row
+// records it; "unknown" when the window has fewer than two points.
+ORFIELD_API std::string observationCategory(const core::Observation& observation);
 
 // The same rule on a heading change [rad] (wrapped to (-pi, pi]).
 ORFIELD_API Category categorizeHeadingChange(double delta_rad);
