@@ -15,6 +15,7 @@
 
 #include "orfield/io/atomic_file.hpp"
 
+#include "csv_text.hpp"
 #include "json_lines.hpp"
 
 namespace orfield::pipeline {
@@ -147,28 +148,6 @@ void readOutcome(const json& j, DriveRecord* r) {
   r->realtime_factor = get<double>(j, "realtime_factor");
 }
 
-std::string number(double v, int digits) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') {
-      out += "\"\"";
-    } else if (c == '\n' || c == '\r') {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 int countOf(const DriveRecord& r, const std::string& cause) {
   const auto it = r.interventions.find(cause);
   return it == r.interventions.end() ? 0 : it->second;
@@ -254,13 +233,13 @@ std::string driveCsvHeader() {
 std::string toCsvLine(const DriveRecord& r) {
   std::ostringstream o;
   o << csvField(r.method) << ',' << csvField(r.scene) << ',' << r.start << ',' << csvField(r.status)
-    << ',' << csvField(r.end) << ',' << number(r.distance_m, 2) << ',' << number(r.duration_s, 2)
-    << ',' << r.interventionCount();
+    << ',' << csvField(r.end) << ',' << csvNumber(r.distance_m, 2) << ','
+    << csvNumber(r.duration_s, 2) << ',' << r.interventionCount();
   for (const char* cause : kInterventionCauses) o << ',' << countOf(r, cause);
-  for (double c : r.coverage) o << ',' << number(c, 4);
-  o << ',' << number(r.cross_track_mean_m, 3) << ',' << number(r.cross_track_max_m, 3) << ','
-    << r.cycles << ',' << r.late_cycles << ',' << number(r.cycle_median_ms, 3) << ','
-    << number(r.cycle_max_ms, 3) << ',' << number(r.realtime_factor, 3) << ','
+  for (double c : r.coverage) o << ',' << csvNumber(c, 4);
+  o << ',' << csvNumber(r.cross_track_mean_m, 3) << ',' << csvNumber(r.cross_track_max_m, 3) << ','
+    << r.cycles << ',' << r.late_cycles << ',' << csvNumber(r.cycle_median_ms, 3) << ','
+    << csvNumber(r.cycle_max_ms, 3) << ',' << csvNumber(r.realtime_factor, 3) << ','
     << csvField(r.message);
   return o.str();
 }

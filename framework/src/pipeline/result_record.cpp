@@ -11,6 +11,7 @@
 
 #include "orfield/io/atomic_file.hpp"
 
+#include "csv_text.hpp"
 #include "json_lines.hpp"
 
 namespace orfield::pipeline {
@@ -43,27 +44,6 @@ eval::MetricResult metricFrom(const json& j) {
   m.hit_rate = numberFrom(j.at("hit"));
   m.coverage = numberFrom(j.at("cov"));
   return m;
-}
-
-std::string number(double v, int digits) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"')
-      out += "\"\"";
-    else if (c == '\n')
-      out += ' ';
-    else
-      out += c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -164,15 +144,15 @@ std::string toCsvLine(const ResultRecord& r, eval::MetricDefinition d) {
     << csvField(r.planner) << ',' << r.category << ',' << r.status;
   for (const eval::MetricResult& m : r.metrics(d)) {
     if (m.evaluated) {
-      o << ',' << number(m.ade_m, 4) << ',' << number(m.fde_m, 4) << ',' << number(m.hit_rate, 0)
-        << ',' << number(m.coverage, 4);
+      o << ',' << csvNumber(m.ade_m, 4) << ',' << csvNumber(m.fde_m, 4) << ','
+        << csvNumber(m.hit_rate, 0) << ',' << csvNumber(m.coverage, 4);
     } else {
       o << ",,,,";
     }
   }
-  o << ',' << number(r.times.observe_ms, 3) << ',' << number(r.times.field_ms, 3) << ','
-    << number(r.times.plan_ms, 3) << ',' << number(r.times.metrics_ms, 3) << ','
-    << number(r.times.read_ms, 3) << ',' << number(r.times.frame_ms, 3) << ','
+  o << ',' << csvNumber(r.times.observe_ms, 3) << ',' << csvNumber(r.times.field_ms, 3) << ','
+    << csvNumber(r.times.plan_ms, 3) << ',' << csvNumber(r.times.metrics_ms, 3) << ','
+    << csvNumber(r.times.read_ms, 3) << ',' << csvNumber(r.times.frame_ms, 3) << ','
     << csvField(r.message);
   return o.str();
 }
