@@ -12,9 +12,9 @@
 #include <limits>
 #include <sstream>
 
+#include "experiment_run_fixture.hpp"
 #include "orfield/io/kitti_scan.hpp"
 #include "orfield/io/kitti_sequence.hpp"
-#include "orfield/log/logging.hpp"
 #include "orfield/pipeline/folder_lock.hpp"
 #include "orfield/pipeline/merge.hpp"
 #include "orfield/pipeline/result_record.hpp"
@@ -24,18 +24,12 @@ namespace orfield::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> out;
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
+using test::readLines;
 
 // results.csv without the timing and message columns (times differ between runs).
 std::vector<std::string> resultColumns(const fs::path& dir) {
   std::vector<std::string> out;
-  for (const std::string& l : lines(dir / "results.csv")) {
+  for (const std::string& l : readLines(dir / "results.csv")) {
     std::stringstream ss(l);
     std::string cell, kept;
     for (int c = 0; c < 14 && std::getline(ss, cell, ','); ++c) kept += cell + ",";
@@ -44,24 +38,12 @@ std::vector<std::string> resultColumns(const fs::path& dir) {
   return out;
 }
 
-class AblationTest : public ::testing::Test {
+class AblationTest : public test::ExperimentRunTest {
  protected:
-  AblationTest() : logger_(log::makeLogger("test", spdlog::level::off)), host_(logger_) {
-    host_.setSearchPaths({ORFIELD_PLUGIN_BUILD_DIR});
-    root_ = fs::path(::testing::TempDir()) /
-            ("orfield_ablation_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  ~AblationTest() override { fs::remove_all(root_); }
+  AblationTest() : ExperimentRunTest("ablation") {}
 
   config::Experiment load(const std::string& text) {
-    const fs::path file = root_ / "experiment.yaml";
-    std::ofstream(file) << text;
-    auto e = config::loadExperiment(file, host_);
-    EXPECT_TRUE(e.hasValue()) << e.status().message();
-    return e.value();
+    return loadExperimentText(text, "experiment.yaml");
   }
 
   core::Expected<AblationSummary> run(const config::Experiment& e, const std::string& out,
@@ -79,10 +61,6 @@ class AblationTest : public ::testing::Test {
       "fields:\n  Ne: {plugin: nearest}\n  IOr: {plugin: initial}\n"
       "planners:\n  Bez: {plugin: field_bezier}\n  RRT: {plugin: field_rrt_star, iterations: 200}\n"
       "ablation: [[Ne, Bez], [IOr, Bez], [IOr, RRT]]\n";
-
-  std::shared_ptr<spdlog::logger> logger_;
-  plugin::PluginHost host_;
-  fs::path root_;
 };
 
 TEST(FrameSelectionTest, ParsesRangesAndRejectsBadText) {
@@ -241,7 +219,7 @@ TEST_F(AblationTest, WritesOneRowPerFrameAndPairAndTheSummaries) {
   EXPECT_EQ(s->frames_evaluated, 8);
   EXPECT_EQ(s->rows, 24);
   EXPECT_EQ(s->failed_rows, 0);
-  const auto csv = lines(root_ / "single" / "results.csv");
+  const auto csv = readLines(root_ / "single" / "results.csv");
   ASSERT_EQ(csv.size(), 25u);
   EXPECT_EQ(csv[1].rfind("00,0,Ne,Bez,", 0), 0u) << csv[1];
   for (const char* f : {"summary.md", "summary.tex", "timing.md", "metrics.jsonl", "run.json",
@@ -259,7 +237,7 @@ TEST_F(AblationTest, AKilledRunResumesWithoutLostOrDuplicatedRows) {
   ASSERT_TRUE(run(e, "single").hasValue());
   // A run killed inside frame 5: frames 0-4 complete, two rows of frame 5, half a line.
   fs::create_directories(root_ / "killed");
-  const auto all = lines(root_ / "single" / "metrics.jsonl");
+  const auto all = readLines(root_ / "single" / "metrics.jsonl");
   ASSERT_EQ(all.size(), 24u);
   {
     std::ofstream out(root_ / "killed" / "metrics.jsonl");
@@ -376,7 +354,7 @@ TEST_F(AblationTest, AFailingPairIsARowMarkedFailedAndTheRunGoesOn) {
   ASSERT_TRUE(s.hasValue()) << s.status().message();
   EXPECT_EQ(s->rows, 16);
   EXPECT_EQ(s->failed_rows, 8);
-  const auto csv = lines(root_ / "failing" / "results.csv");
+  const auto csv = readLines(root_ / "failing" / "results.csv");
   EXPECT_NE(csv[1].find(",none,Bez,"), std::string::npos);
   EXPECT_NE(csv[1].find(",failed,"), std::string::npos) << csv[1];
   std::ifstream md(root_ / "failing" / "summary.md");
@@ -392,7 +370,7 @@ TEST_F(AblationTest, ResumingWithAChangedConfigIsRefusedNamingWhatChanged) {
   AblationOptions first;
   first.frames = FrameSelection::parse("0:3").value();
   ASSERT_TRUE(run(load(kSmall), "out", first).hasValue());
-  const auto rows_before = lines(root_ / "out" / "metrics.jsonl");
+  const auto rows_before = readLines(root_ / "out" / "metrics.jsonl");
   ASSERT_EQ(rows_before.size(), 9u);
   auto changed = [&](const std::string& from, const std::string& to) {
     std::string text = kSmall;
@@ -417,7 +395,7 @@ TEST_F(AblationTest, ResumingWithAChangedConfigIsRefusedNamingWhatChanged) {
     ASSERT_FALSE(s.hasValue()) << c.to;
     EXPECT_NE(s.status().message().find(c.expected), std::string::npos) << s.status().message();
     EXPECT_NE(s.status().message().find("run.json"), std::string::npos) << s.status().message();
-    EXPECT_EQ(lines(root_ / "out" / "metrics.jsonl"), rows_before) << "nothing rewritten";
+    EXPECT_EQ(readLines(root_ / "out" / "metrics.jsonl"), rows_before) << "nothing rewritten";
   }
   // Pictures and key order do not change rows: the run resumes.
   auto s = changed("RRT: {plugin: field_rrt_star, iterations: 200}",

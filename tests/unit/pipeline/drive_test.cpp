@@ -4,53 +4,37 @@
 #include "orfield/pipeline/drive.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 
-#include "orfield/log/logging.hpp"
+#include "experiment_run_fixture.hpp"
 #include "orfield/pipeline/drive_record.hpp"
 
 namespace orfield::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readLines;
 
-std::vector<std::string> lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> out;
-  for (std::string l; std::getline(in, l);) out.push_back(l);
-  return out;
-}
-
-class DriveTest : public ::testing::Test {
+class DriveTest : public test::ExperimentRunTest {
  protected:
-  DriveTest() : logger_(log::makeLogger("test", spdlog::level::off)), host_(logger_) {
-    host_.setSearchPaths({ORFIELD_PLUGIN_BUILD_DIR});
-    root_ = fs::path(::testing::TempDir()) /
-            ("orfield_drive_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+  DriveTest() : ExperimentRunTest("drive") {
     std::ofstream(root_ / "tiny.yaml") << "seed: 3\ntown: {size_m: 150.0, block_m: 60.0}\n"
                                           "lidar: {model: livox_mid360, livox_points: 8000}\n"
                                           "interventions: {no_progress_s: 3.0}\n";
   }
-  ~DriveTest() override { fs::remove_all(root_); }
 
   config::Experiment load(const std::string& ablation) {
-    const fs::path file = root_ / "drive.yaml";
-    std::ofstream(file) << "name: tiny\nseed: 1\ndriver: {plugin: sim}\n"
-                           "observation: {free_space: labels}\n"
-                           "evaluation: {metrics: none}\n"
-                           "drive: {scenes: [{id: tiny, sim: tiny.yaml}], starts: 2,\n"
-                           "        time_limit_s: 6, realtime_factor: 0}\n"
-                           "fields: {IOr: {plugin: initial}}\n"
-                           "planners: {Bez: {plugin: field_bezier}}\n"
-                        << "ablation: " << ablation << "\n";
-    auto e = config::loadExperiment(file, host_);
-    EXPECT_TRUE(e.hasValue()) << e.status().message();
-    return e.value();
+    return loadExperimentText(
+        std::string("name: tiny\nseed: 1\ndriver: {plugin: sim}\n"
+                    "observation: {free_space: labels}\n"
+                    "evaluation: {metrics: none}\n"
+                    "drive: {scenes: [{id: tiny, sim: tiny.yaml}], starts: 2,\n"
+                    "        time_limit_s: 6, realtime_factor: 0}\n"
+                    "fields: {IOr: {plugin: initial}}\n"
+                    "planners: {Bez: {plugin: field_bezier}}\n") +
+            "ablation: " + ablation + "\n",
+        "drive.yaml");
   }
 
   core::Expected<DriveSummary> run(const config::Experiment& e, const std::string& out,
@@ -64,7 +48,7 @@ class DriveTest : public ::testing::Test {
   // drive.csv without the cycle-time columns (wall clock).
   static std::vector<std::string> stableColumns(const fs::path& dir) {
     std::vector<std::string> out;
-    for (const std::string& l : lines(dir / "drive.csv")) {
+    for (const std::string& l : readLines(dir / "drive.csv")) {
       std::stringstream ss(l);
       std::string cell, kept;
       for (int c = 0; c < 20 && std::getline(ss, cell, ','); ++c) kept += cell + ",";
@@ -72,10 +56,6 @@ class DriveTest : public ::testing::Test {
     }
     return out;
   }
-
-  std::shared_ptr<spdlog::logger> logger_;
-  plugin::PluginHost host_;
-  fs::path root_;
 };
 
 TEST_F(DriveTest, WritesOneRecordPerMethodSceneAndStartWithTheReport) {
@@ -84,7 +64,7 @@ TEST_F(DriveTest, WritesOneRecordPerMethodSceneAndStartWithTheReport) {
   ASSERT_TRUE(s.hasValue()) << s.status().message();
   EXPECT_EQ(s->records, 2);
   EXPECT_EQ(s->drives_failed, 0);
-  const auto csv = lines(root_ / "single" / "drive.csv");
+  const auto csv = readLines(root_ / "single" / "drive.csv");
   ASSERT_EQ(csv.size(), 3u);
   EXPECT_EQ(csv[1].rfind("IOr/Bez,tiny,0,ok,", 0), 0u) << csv[1];
   auto records = readDriveRecords(root_ / "single" / "drive.jsonl");
@@ -103,7 +83,7 @@ TEST_F(DriveTest, WritesOneRecordPerMethodSceneAndStartWithTheReport) {
 TEST_F(DriveTest, AKilledRunResumesWithoutLostOrDuplicatedDrives) {
   const config::Experiment e = load("[[IOr, Bez], [none, Bez]]");
   ASSERT_TRUE(run(e, "single").hasValue());
-  const auto all = lines(root_ / "single" / "drive.jsonl");
+  const auto all = readLines(root_ / "single" / "drive.jsonl");
   ASSERT_EQ(all.size(), 4u);
   fs::create_directories(root_ / "killed");
   {

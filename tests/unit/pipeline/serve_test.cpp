@@ -5,12 +5,11 @@
 #include "orfield/pipeline/serve.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "orfield/log/logging.hpp"
+#include "experiment_run_fixture.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -24,35 +23,27 @@ std::vector<nlohmann::json> records(const fs::path& file) {
   return out;
 }
 
-class ServeTest : public ::testing::Test {
+class ServeTest : public test::ExperimentRunTest {
  protected:
-  ServeTest() : logger_(log::makeLogger("test", spdlog::level::off)), host_(logger_) {
-    host_.setSearchPaths({ORFIELD_PLUGIN_BUILD_DIR});
-    root_ = fs::path(::testing::TempDir()) /
-            ("orfield_serve_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+  ServeTest() : ExperimentRunTest("serve") {
     std::ofstream(root_ / "tiny.yaml") << "seed: 3\ntown: {size_m: 150.0, block_m: 60.0}\n"
                                           "lidar: {model: livox_mid360, livox_points: 8000}\n";
   }
-  ~ServeTest() override { fs::remove_all(root_); }
 
   config::Experiment load(const std::string& ablation, bool driver = true) {
-    const fs::path file = root_ / "serve.yaml";
-    std::ofstream(file) << "name: tiny\nseed: 1\n"
-                        << (driver ? "driver: {plugin: sim, config: tiny.yaml, closed_loop: true,\n"
-                                     "         route: tour, map_frame: town, ground_truth: false,\n"
-                                     "         frames: 100000}\n"
-                                   : "")
-                        << "observation: {free_space: labels}\n"
-                           "evaluation: {metrics: none}\n"
-                           "fields: {IOr: {plugin: initial}}\n"
-                           "planners: {Bez: {plugin: field_bezier}}\n"
-                        << "ablation: " << ablation << "\n";
-    auto e = config::loadExperiment(file, host_);
-    EXPECT_TRUE(e.hasValue()) << e.status().message();
-    return e.value();
+    const std::string driver_block =
+        driver ? "driver: {plugin: sim, config: tiny.yaml, closed_loop: true,\n"
+                 "         route: tour, map_frame: town, ground_truth: false,\n"
+                 "         frames: 100000}\n"
+               : "";
+    return loadExperimentText("name: tiny\nseed: 1\n" + driver_block +
+                                  "observation: {free_space: labels}\n"
+                                  "evaluation: {metrics: none}\n"
+                                  "fields: {IOr: {plugin: initial}}\n"
+                                  "planners: {Bez: {plugin: field_bezier}}\n"
+                                  "ablation: " +
+                                  ablation + "\n",
+                              "serve.yaml");
   }
 
   core::Expected<ServeSummary> serve(const config::Experiment& e, const std::string& method,
@@ -65,10 +56,6 @@ class ServeTest : public ::testing::Test {
     fs::create_directories(options.out_dir);
     return runServe(e, host_, options, logger_);
   }
-
-  std::shared_ptr<spdlog::logger> logger_;
-  plugin::PluginHost host_;
-  fs::path root_;
 };
 
 TEST_F(ServeTest, EveryCycleOfTheSimInClosedLoopIsRecordedWithTheSummary) {

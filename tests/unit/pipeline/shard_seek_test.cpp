@@ -4,14 +4,12 @@
 // each shard reads whole only its frames and the scan history before them (so a runner that fell
 // back to reading everything fails these tests).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <set>
 
-#include "orfield/log/logging.hpp"
+#include "experiment_run_fixture.hpp"
 #include "orfield/pipeline/ablation.hpp"
 #include "orfield/pipeline/result_record.hpp"
 #include "orfield/sim/recorder.hpp"
@@ -21,24 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ShardSeekTest : public ::testing::Test {
+class ShardSeekTest : public test::ExperimentRunTest {
  protected:
-  ShardSeekTest() : logger_(log::makeLogger("test", spdlog::level::off)), host_(logger_) {
-    host_.setSearchPaths({ORFIELD_PLUGIN_BUILD_DIR});
-    root_ = fs::path(::testing::TempDir()) /
-            ("orfield_shard_seek_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  ~ShardSeekTest() override { fs::remove_all(root_); }
+  ShardSeekTest() : ExperimentRunTest("shard_seek") {}
 
   config::Experiment load(const std::string& text) {
-    const fs::path file = root_ / "experiment.yaml";
-    std::ofstream(file) << text;
-    auto e = config::loadExperiment(file, host_);
-    EXPECT_TRUE(e.hasValue()) << e.status().message();
-    return e.value();
+    return loadExperimentText(text, "experiment.yaml");
   }
 
   core::Expected<AblationSummary> run(const config::Experiment& e, const std::string& out,
@@ -93,10 +79,6 @@ class ShardSeekTest : public ::testing::Test {
       EXPECT_EQ(s->frames_read_whole, static_cast<std::int64_t>(whole.size()));
     }
   }
-
-  std::shared_ptr<spdlog::logger> logger_;
-  plugin::PluginHost host_;
-  fs::path root_;
 };
 
 constexpr const char* kPairs =
