@@ -4,6 +4,10 @@
 #include <osmium/io/any_input.hpp>
 #include <osmium/visitor.hpp>
 
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -54,6 +58,40 @@ struct Collector : public osmium::handler::Handler {
     if (r.refs.size() >= 2) ways.push_back(std::move(r));
   }
 };
+
+// libosmium 2.18's coordinate parser scales a lat/lon to an int64_t by multiplying by ten once per
+// unit of its decimal exponent: `lat="48e9800"` overflows (undefined behaviour; in practice the
+// value wraps to 0 and the node lands at 0 deg, silently). Found by fuzz_osm_xml. Below 1000 in
+// magnitude nothing overflows, and no coordinate is larger, so uncompressed XML is checked before
+// libosmium sees it: a lat/lon that reads as a number of 1000 or more (or beyond double) is an
+// error naming the line and the attribute. Text that is not a number is left to libosmium.
+core::Status checkCoordinateMagnitudes(const std::string& xml, const std::filesystem::path& file) {
+  const auto space = [&](std::size_t i) {
+    return i < xml.size() && std::isspace(static_cast<unsigned char>(xml[i]));
+  };
+  for (const char* key : {"lat", "lon"}) {
+    for (std::size_t at = xml.find(key); at != std::string::npos; at = xml.find(key, at + 3)) {
+      if (at == 0 || !space(at - 1)) continue;
+      std::size_t i = at + 3;
+      while (space(i)) ++i;
+      if (i >= xml.size() || xml[i] != '=') continue;
+      for (++i; space(i);) ++i;
+      if (i >= xml.size() || (xml[i] != '"' && xml[i] != '\'')) continue;
+      const std::size_t end = std::min(xml.find(xml[i], i + 1), xml.size());
+      const char* first = xml.data() + i + 1;
+      double v = 0.0;
+      const auto [ptr, ec] = std::from_chars(first, xml.data() + end, v);
+      if (ec == std::errc::invalid_argument || (ec == std::errc() && std::abs(v) < 1000.0))
+        continue;
+      const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n');
+      return core::parseError("OSM file " + file.string() + ":" + std::to_string(line) + ": " +
+                              key + "=\"" +
+                              std::string(first, std::min<std::size_t>(32, end - i - 1)) +
+                              "\" is not a latitude or longitude (1000 or more)");
+    }
+  }
+  return core::Status::ok();
+}
 
 }  // namespace
 
@@ -141,6 +179,10 @@ core::Expected<RoadGraph> readOsmRoads(const std::filesystem::path& file,
     if (!in) return core::ioError("cannot open OSM file " + file.string());
     const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     const osmium::io::File named(file.string());
+    if (named.format() == osmium::io::file_format::xml &&
+        named.compression() == osmium::io::file_compression::none) {
+      ORFIELD_RETURN_IF_ERROR(checkCoordinateMagnitudes(bytes, file));
+    }
     osmium::io::File input(bytes.data(), bytes.size());
     input.set_format(named.format()).set_compression(named.compression());
     osmium::io::Reader reader{input, osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};

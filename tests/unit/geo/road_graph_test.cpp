@@ -102,6 +102,28 @@ TEST(RoadGraph, RejectsANodeOutsideTheLatLonRange) {
   EXPECT_NE(g.status().message().find("node 2"), std::string::npos) << g.status().message();
 }
 
+// Found by fuzz/fuzz_osm_xml: libosmium's coordinate parser overflows int64_t on a huge decimal
+// exponent (undefined behaviour; the node would land at 0 deg). A coordinate of 1000 or more is
+// refused before libosmium, naming the line; ordinary exponents still read.
+TEST(RoadGraph, ACoordinateOfAThousandOrMoreIsAnErrorNamingItsLine) {
+  const auto file = writeTemp("exponent.osm", R"(<osm version="0.6">
+  <node id="1" lat="48.98" lon="8.39"/>
+  <node id="2" lat = '48e9800' lon="8.39"/>
+  <way id="5"><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/></way></osm>)");
+  auto g = orfield::geo::readOsmRoads(file);
+  ASSERT_FALSE(g);
+  EXPECT_NE(g.status().message().find(
+                "exponent.osm:3: lat=\"48e9800\" is not a latitude or longitude (1000 or more)"),
+            std::string::npos)
+      << g.status().message();
+  const auto fine = writeTemp("fine.osm", R"(<osm version="0.6">
+  <node id="1" lat="4898e-2" lon="8.39"/><node id="2" lat="0.4899E2" lon="8.39"/>
+  <way id="5"><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/></way></osm>)");
+  auto ok = orfield::geo::readOsmRoads(fine);
+  ASSERT_TRUE(ok) << ok.status().message();
+  EXPECT_EQ(ok->nodes.size(), 2u);
+}
+
 // Found by fuzz/fuzz_osm_pbf: libosmium kept the descriptor of every malformed PBF it failed
 // on, until open() failed. A malformed PBF read 50 times leaves the open descriptors as they were.
 TEST(RoadGraph, AMalformedPbfLeavesNoFileDescriptorOpen) {
