@@ -71,4 +71,4 @@ fuzz: fuzz-build
 	@bash fuzz/run.sh build-fuzz $(FUZZ_SECONDS)
 
 fuzz-smoke: fuzz-build
-	@bash fuzz/run.sh build-fuzz 30
+	@FUZZ_SMOKE=1 bash fuzz/run.sh build-fuzz 30

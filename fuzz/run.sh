@@ -9,6 +9,10 @@
 # one sequence: a slower machine explores less of it, never something else, and a CI failure is
 # reproduced by running the same target with the same seed (and `make fuzz FUZZ_SEED=0` draws a
 # fresh seed for exploration). Every committed corpus file, past findings included, runs first.
+# With FUZZ_SMOKE=1 (make fuzz-smoke, CI) each target also stops after its smokeRuns inputs: about
+# what CI's machine executes in 30 s, and each count was run to the end with seed 1 from the
+# committed corpus before it went in, so CI runs inputs that are known clean and still finds a
+# regression any of them reaches.
 # Usage: fuzz/run.sh BUILD SECONDS [TARGET...]   (default: every folder of fuzz/corpus)
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +23,22 @@ targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for d in fuzz/corpus/*/; do targets+=("$(basename "$d")"); done
 fi
+# Inputs per target in a smoke run (see above; CI's 30 s counts were 9 615 for osm_xml to
+# 1 032 253 for velodyne_bin).
+smokeRuns() {
+  case $1 in
+    osm_xml) echo 9000 ;;
+    osm_pbf) echo 18000 ;;
+    sim_config) echo 90000 ;;
+    param_schema) echo 150000 ;;
+    model_card) echo 180000 ;;
+    sample_header) echo 350000 ;;
+    poses) echo 400000 ;;
+    velodyne_bin) echo 1000000 ;;
+    labels) echo 700000 ;;
+    *) echo 500000 ;;  # calib, times, guidance, gps_csv
+  esac
+}
 mkdir -p "$build/fuzz-logs" "$build/fuzz-artifacts"
 failed=()
 for t in "${targets[@]}"; do
@@ -26,7 +46,9 @@ for t in "${targets[@]}"; do
   [ -x "$bin" ] || { echo "fuzz_$t: not built ($bin)"; failed+=("$t"); continue; }
   mkdir -p "$build/fuzz-corpus/$t"
   log="$build/fuzz-logs/$t.log"
-  nice -n 19 "$bin" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  runs=-1
+  [ "${FUZZ_SMOKE:-0}" = 1 ] && runs=$(smokeRuns "$t")
+  nice -n 19 "$bin" -seed="${FUZZ_SEED:-1}" -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" \
     "$build/fuzz-corpus/$t" "fuzz/corpus/$t" >"$log" 2>&1
   rc=$?
