@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -475,13 +476,13 @@ core::Expected<int> mergeDriveRuns(const std::vector<fs::path>& dirs, const fs::
   const fs::path config = dirs.front() / "config.yaml";
   std::error_code ec;
   fs::copy_file(config, out_dir / "config.yaml", fs::copy_options::overwrite_existing, ec);
-  auto info = readRunInfo(dirs.front());
-  if (!info) return info.status();
+  std::optional<RunInfo> info;  // the first folder's, with the merged selection
   std::vector<RunSelection> selections;
   for (const fs::path& dir : dirs) {
     auto run = readRunInfo(dir);
     if (!run) return run.status();
     selections.push_back(run->provenance.selection);
+    if (!info) info = std::move(run.value());
   }
   std::string missing;
   info->provenance.selection = mergeSelections(selections, &missing);

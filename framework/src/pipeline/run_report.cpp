@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 namespace orfield::pipeline {
 namespace {
 
-std::string escape(std::string_view s) { return io::escapeMarkup(s); }
-
 // Escaped text with **bold** and `code` spans.
 std::string inlineHtml(std::string_view s) {
   std::string out;
@@ -28,7 +26,7 @@ std::string inlineHtml(std::string_view s) {
       out += code ? "</code>" : "<code>";
       code = !code;
     } else {
-      out += escape(s.substr(i, 1));
+      out += io::escapeMarkup(s.substr(i, 1));
     }
   }
   if (code) out += "</code>";
@@ -117,12 +115,12 @@ void pictureSection(std::ostringstream& html, const std::vector<std::string>& pi
     const std::string g = fused ? "Fused trajectories" : "Frame " + frameTagOf(name);
     if (g != group) {
       if (group != "\x01") html << "</div>\n";
-      html << "<h2>" << escape(g) << "</h2>\n<div class=\"pics\">\n";
+      html << "<h2>" << io::escapeMarkup(g) << "</h2>\n<div class=\"pics\">\n";
       group = g;
     }
-    html << "<figure" << (fused ? " class=\"wide\"" : "") << "><a href=\"" << escape(p)
-         << "\"><img src=\"" << escape(p) << "\" alt=\"" << escape(name) << "\"></a><figcaption>"
-         << escape(p) << "</figcaption></figure>\n";
+    html << "<figure" << (fused ? " class=\"wide\"" : "") << "><a href=\"" << io::escapeMarkup(p)
+         << "\"><img src=\"" << io::escapeMarkup(p) << "\" alt=\"" << io::escapeMarkup(name)
+         << "\"></a><figcaption>" << io::escapeMarkup(p) << "</figcaption></figure>\n";
   }
   if (group != "\x01") html << "</div>\n";
 }
@@ -191,11 +189,11 @@ core::Status writeRunReport(const fs::path& dir) {
   if (summary.rfind("# ", 0) == 0) title = trim(summary.substr(2, summary.find('\n') - 2));
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>"
-       << escape(title) << "</title><style>" << kStyle << "</style></head><body>\n"
+       << io::escapeMarkup(title) << "</title><style>" << kStyle << "</style></head><body>\n"
        << "<p><a href=\"#pictures\">Pictures</a> | <a href=\"#timing\">Timing</a> | files: "
        << "<a href=\"summary.md\">summary.md</a>, <a href=\"results.csv\">results.csv</a>, "
        << "<a href=\"config.yaml\">config.yaml</a></p>\n";
-  html << (summary.empty() ? "<h1>" + escape(title) + "</h1><p>No summary.md.</p>\n"
+  html << (summary.empty() ? "<h1>" + io::escapeMarkup(title) + "</h1><p>No summary.md.</p>\n"
                            : markdownToHtml(summary));
   html << "<div id=\"timing\"></div>\n" << markdownToHtml(timing);
   pictureSection(html, reportPictures(dir));
