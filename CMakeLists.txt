@@ -10,6 +10,11 @@ set(ORFIELD_ABI_MINOR 0)
 option(ORFIELD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI preset)" OFF)
 option(ORFIELD_BUILD_TESTS "Build the test suite" ON)
 option(ORFIELD_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(ORFIELD_TESTS_PER_PROGRAM "One ctest test per GoogleTest program, not per TEST (asan preset)" OFF)
+set(ORFIELD_TEST_GTEST_EXCLUDE "" CACHE STRING
+    "With ORFIELD_TESTS_PER_PROGRAM: TESTs left out, a GoogleTest filter (A.B:C.*)")
+set(ORFIELD_TEST_TIME_SCALE 1 CACHE STRING
+    "Factor on the deadlines of the serve tests (asan preset: sanitized code is slower)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)

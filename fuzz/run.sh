@@ -29,6 +29,7 @@ smokeRuns() {
   case $1 in
     osm_xml) echo 9000 ;;
     osm_pbf) echo 18000 ;;
+    experiment) echo 800 ;;
     sim_config) echo 90000 ;;
     param_schema) echo 150000 ;;
     model_card) echo 180000 ;;
