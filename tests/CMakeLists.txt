@@ -14,6 +14,10 @@ endforeach()
 # orfield_add_test(<name> SOURCES <file>... [LINK <target>...])
 # A GoogleTest program linked with the framework; every TEST becomes one ctest test. Compile
 # definitions give the plugin directory, the source tree and the shared data folder.
+# With ORFIELD_TESTS_PER_PROGRAM (the asan preset) each program is one ctest test running all of
+# its TESTs in one process, minus ORFIELD_TEST_GTEST_EXCLUDE (a GoogleTest negative filter): a
+# sanitized process takes about 0.5 s to start (2.4 s for one conformance case), so starting 650
+# of them would cost more than the tests.
 function(orfield_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -26,8 +30,17 @@ function(orfield_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
   add_dependencies(${name} orfield_all_plugins)
   orfield_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  if(ORFIELD_TESTS_PER_PROGRAM)
+    set(_filter "")
+    if(ORFIELD_TEST_GTEST_EXCLUDE)
+      set(_filter "--gtest_filter=-${ORFIELD_TEST_GTEST_EXCLUDE}")
+    endif()
+    add_test(NAME ${name} COMMAND ${name} ${_filter} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1500)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  endif()
 endfunction()
 
 file(GLOB _orfield_unit_dirs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*/CMakeLists.txt")

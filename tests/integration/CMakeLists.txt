@@ -84,7 +84,8 @@ set_tests_properties(newcomer.dry_run_every_shipped_config
 foreach(_case closed_loop sigterm bad_input)
   add_test(NAME cli.serve_${_case} COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/serve_test.sh" ${_case} "${_cli}")
   set_tests_properties(cli.serve_${_case} PROPERTIES LABELS integration TIMEOUT 300
-                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+                       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                       ENVIRONMENT "ORFIELD_PLUGIN_PATH=;ORFIELD_TEST_TIME_SCALE=${ORFIELD_TEST_TIME_SCALE}")
 endforeach()
 # Issue 15 item 6: report.html of a small ablation opens from its folder in headless Chromium
 # (report_chromium_test.sh; exit 77 = skipped where chromium is absent).

@@ -25,13 +25,16 @@ seed: 3
 town: {size_m: 150.0, block_m: 60.0}
 lidar: {model: livox_mid360, livox_points: 8000}
 YAML
-cat > "$tmp/serve.yaml" <<'YAML'
+# The deadline and the planning budget, in ms: 100 for release code, times ORFIELD_TEST_TIME_SCALE
+# in the asan build (its code runs about three times slower).
+budget=$((100 * ${ORFIELD_TEST_TIME_SCALE:-1}))
+cat > "$tmp/serve.yaml" <<YAML
 name: serve_tiny
 seed: 1
 driver: {plugin: sim, config: tiny.yaml, closed_loop: true, route: tour, map_frame: town,
          ground_truth: false, frames: 100000}
 observation: {free_space: labels, route_alignment: causal}
-evaluation: {metrics: none, time_budget_ms: 100}
+evaluation: {metrics: none, time_budget_ms: $budget}
 fields: {IOr: {plugin: initial}}
 planners: {Bez: {plugin: field_bezier}, Str: {plugin: template}}
 ablation: [[IOr, Bez], [none, Str]]
@@ -39,7 +42,8 @@ YAML
 
 case "$case_name" in
   closed_loop)
-    out=$("$cli" serve "$tmp/serve.yaml" --method IOr/Bez --max-cycles 20 --out "$tmp/run" 2>&1)
+    out=$("$cli" serve "$tmp/serve.yaml" --method IOr/Bez --max-cycles 20 --deadline-ms "$budget" \
+      --out "$tmp/run" 2>&1)
     rc=$?
     [ "$rc" -eq 0 ] || { echo "$out"; fail "serve exited $rc"; }
     expect "$out" "run folder: $tmp/run"

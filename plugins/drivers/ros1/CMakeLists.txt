@@ -119,5 +119,5 @@ set_tests_properties(ros1.bag_ablation_rows_equal_the_replayed_sequence
                      ros1.online_faults ros1.online_watchdog ros1.online_deep
                      ros1.cli_and_framework_do_not_link_ros PROPERTIES
                      LABELS integration WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-                     ENVIRONMENT "ORFIELD_PLUGIN_PATH=")
+                     ENVIRONMENT "ORFIELD_PLUGIN_PATH=;ORFIELD_TEST_TIME_SCALE=${ORFIELD_TEST_TIME_SCALE}")
 set_tests_properties(ros1.bag_ablation_rows_equal_the_replayed_sequence PROPERTIES TIMEOUT 600)

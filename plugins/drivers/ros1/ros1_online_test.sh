@@ -77,12 +77,16 @@ timeout 120 "$cli" simulate "$src_dir/configs/sim/european.yaml" --out "$tmp/sim
 timeout 60 "$bagtool" write "$tmp/sim/sequences/00" "$tmp/00.bag" >"$tmp/bag.txt" 2>&1 ||
   { cat "$tmp/bag.txt"; fail "orfield-bag write exited non-zero"; }
 
+# Timing for release code; the asan build (ORFIELD_TEST_TIME_SCALE, about three times slower code)
+# stretches the budget and the deadline and slows the vehicle down by that factor.
+scale=${ORFIELD_TEST_TIME_SCALE:-1}
+rate=$(python3 -c "print(10 / $scale)")
 cat >"$tmp/serve.yaml" <<YAML
 name: ros1_online
 seed: 7
 driver: {plugin: ros1, message_timeout_s: 0.5}
 observation: {free_space: geometric, route_alignment: causal}
-evaluation: {time_budget_ms: 50}
+evaluation: {time_budget_ms: $((50 * scale))}
 fields:
   IOr: {plugin: initial}
   DOr: {plugin: deep}
@@ -92,7 +96,7 @@ ablation: [[IOr, Bez], [DOr, Bez]]
 YAML
 
 method=IOr/Bez
-deadline=100
+deadline=$((100 * scale))
 phase=faults
 case "$case_name" in
   faults) ;;
@@ -107,7 +111,7 @@ pids+=($serve_pid)
 
 printf '| method | scans | paths | dropped | median ms | p95 ms | max ms |\n|---|---|---|---|---|---|---|\n' >"$report"
 timeout 150 "$node" __name:=orfield_test_vehicle --bag "$tmp/00.bag" --phase "$phase" --scans 40 \
-  --rate 10 --report "$report" --label "$method (deadline $deadline ms)" --stamps "$tmp/stamps.txt" \
+  --rate "$rate" --report "$report" --label "$method (deadline $deadline ms)" --stamps "$tmp/stamps.txt" \
   >"$tmp/node.txt" 2>&1
 node_rc=$?
 cat "$tmp/node.txt"
