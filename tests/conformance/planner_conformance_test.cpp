@@ -13,6 +13,7 @@
 #include "conformance_util.hpp"
 #include "orfield/observe/curve.hpp"
 #include "orfield/observe/initial_field.hpp"
+#include "orfield/pipeline/plugin_check.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/synthetic_fields.hpp"
 
@@ -185,15 +186,16 @@ TEST_P(PlannerConformance, TheTimeBudgetIsRespected) {
   plugin::PlanResult result;
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  ASSERT_TRUE(planner->plan(requestFor(s, 3.0), &result).isOk());
+  ASSERT_TRUE(planner->plan(requestFor(s, pipeline::kPlannerBudgetMs), &result).isOk());
   // The smaller of wall and process CPU time, as `orfield plugins check`: a loaded machine that
   // preempts the call does not fail it; a planner whose worker threads run on is held to the wall.
   const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const double ms = std::min(
       cpu_ms,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  // A few ms of slack: checks happen between candidates / iterations, not inside them.
-  EXPECT_LT(ms, 3.0 + 50.0);
+  // The slack of `orfield plugins check` (pipeline/plugin_check.hpp): budgets are checked between
+  // candidates / iterations, not inside them.
+  EXPECT_LT(ms, pipeline::kPlannerBudgetMs + pipeline::kPlannerBudgetSlackMs);
   EXPECT_FALSE(result.path.empty()) << "anytime: a best-effort path when time runs out";
 }
 

@@ -126,15 +126,17 @@ void checkPlanner(plugin::Planner& planner, Checks& c) {
   plugin::PlanResult quick;
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  const Status qs = planner.plan(requestOn(obs, field, 3.0), &quick);
+  const Status qs = planner.plan(requestOn(obs, field, kPlannerBudgetMs), &quick);
   // The smaller of wall and process CPU time: a loaded machine that preempts the call does not
   // fail it, and a planner with worker threads is held to the wall clock.
   const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const double ms = std::min(
       cpu_ms,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  c.add("a 3 ms budget returns a path within 3 + 50 ms (wall or CPU time)",
-        qs.isOk() && !quick.path.empty() && ms < 53.0,
+  const std::string budget = std::to_string(int(kPlannerBudgetMs));
+  c.add("a " + budget + " ms budget returns a path within " + budget + " + " +
+            std::to_string(int(kPlannerBudgetSlackMs)) + " ms (wall or CPU time)",
+        qs.isOk() && !quick.path.empty() && ms < kPlannerBudgetMs + kPlannerBudgetSlackMs,
         qs.isOk() ? std::to_string(ms) + " ms, " + std::to_string(quick.path.size()) + " points"
                   : qs.toString());
   checkBadFields(planner, obs, field, c);

@@ -10,16 +10,9 @@
 #include <limits>
 #include <random>
 
+#include "orfield/core/sanitizer.hpp"
 #include "orfield/observe/route_window.hpp"
 #include "reference_dtw.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define ORFIELD_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ORFIELD_TEST_ASAN 1
-#endif
-#endif
 
 namespace {
 
@@ -77,7 +70,7 @@ std::size_t addressSpaceBytes() {
 // (2 bits a cell: 500 MB) would not fit, the bounded form (64 MB of steps and a few 8 MB cost
 // rows) does, and aligns every pose with the route point beside it.
 TEST(Dtw, AMillionPointRouteAlignsWithinABoundedAddressSpace) {
-#ifdef ORFIELD_TEST_ASAN
+#ifdef ORFIELD_ADDRESS_SANITIZER
   GTEST_SKIP() << "address-space limits cannot be set under ASan (its shadow memory is "
                   "terabytes of address space); the release build runs this check";
 #else

@@ -11,6 +11,7 @@
 #include <cstdlib>
 
 #include "orfield/core/or_field.hpp"
+#include "orfield/core/sanitizer.hpp"
 #include "orfield/plan/field_energy.hpp"
 
 namespace {
@@ -47,12 +48,15 @@ struct RoundingLevelChain {
   }
 };
 
-// Runs `body` bounded to 5 s and 1 GiB and exits 0 when it returns true.
+// Runs `body` bounded to 5 s and 1 GiB and exits 0 when it returns true. Under ASan only the time
+// is bounded (core/sanitizer.hpp); a cycle in the tree still fails the test by its alarm.
 template <class Body>
 [[noreturn]] void exitWithBounded(Body& body) {
   alarm(5);
-  const rlimit limit{1ul << 30, 1ul << 30};
-  setrlimit(RLIMIT_AS, &limit);
+  if (!orfield::core::kAddressSanitizer) {
+    const rlimit limit{1ul << 30, 1ul << 30};
+    setrlimit(RLIMIT_AS, &limit);
+  }
   std::_Exit(body() ? 0 : 1);
 }
 

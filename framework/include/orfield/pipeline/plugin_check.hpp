@@ -6,7 +6,8 @@
 // * planner (on plan::straightCorridorField): a path from the ego along the road (ends > 15 m
 //   ahead, stays within 4.5 m of its centre), debug.energy = plan::FieldEnergy(field).path(path)
 //   or NaN (no energy claimed), the same seed gives the same
-//   path, the time budget respected (3 ms + 50 ms slack), empty/NaN/zero fields answered with a
+//   path, the time budget respected (kPlannerBudgetMs + kPlannerBudgetSlackMs), empty/NaN/zero
+//   fields answered with a
 //   Status (never kInternal, never a throw);
 // * driver: frames with finite poses and non-decreasing stamps, then kEndOfData (within
 //   `max_frames`), a null frame refused, the optional seek(0) replays the first frame, the
@@ -23,11 +24,18 @@
 #include <vector>
 
 #include "orfield/core/expected.hpp"
+#include "orfield/core/sanitizer.hpp"
 #include "orfield/export.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 #include "orfield/plugin/plugin_kind.hpp"
 
 namespace orfield::pipeline {
+
+// The planner's time-budget check: a plan with a kPlannerBudgetMs budget must return within
+// kPlannerBudgetSlackMs more (wall or CPU time, the smaller): budgets are checked between
+// iterations, not inside them, and a sanitized iteration is about three times as long.
+inline constexpr double kPlannerBudgetMs = 3.0;
+inline constexpr double kPlannerBudgetSlackMs = core::kAddressSanitizer ? 150.0 : 50.0;
 
 struct CheckOutcome {
   std::string name;  // what was checked, as a sentence
