@@ -62,10 +62,25 @@ struct Collector : public osmium::handler::Handler {
 // libosmium 2.18's coordinate parser scales a lat/lon to an int64_t by multiplying by ten once per
 // unit of its decimal exponent: `lat="48e9800"` overflows (undefined behaviour; in practice the
 // value wraps to 0 and the node lands at 0 deg, silently). Found by fuzz_osm_xml. Below 1000 in
-// magnitude nothing overflows, and no coordinate is larger, so uncompressed XML is checked before
-// libosmium sees it: a lat/lon that reads as a number of 1000 or more (or beyond double) is an
-// error naming the line and the attribute. Text that is not a number is left to libosmium.
-core::Status checkCoordinateMagnitudes(const std::string& xml, const std::filesystem::path& file) {
+// magnitude nothing overflows, and no coordinate is larger, so the text formats (XML and OPL, after
+// decompression) are checked before libosmium parses them: a coordinate that reads as a number of
+// 1000 or more (or beyond double) is an error naming the line and the key. Text that is not a
+// number is left to libosmium.
+core::Status checkCoordinate(const std::string& text, std::size_t first, std::size_t end,
+                             const std::string& key, const std::filesystem::path& file) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data() + first, text.data() + end, v);
+  if (ec == std::errc::invalid_argument || (ec == std::errc() && std::abs(v) < 1000.0)) {
+    return core::Status::ok();
+  }
+  const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(first), '\n');
+  return core::parseError("OSM file " + file.string() + ":" + std::to_string(line) + ": " + key +
+                          "=\"" + text.substr(first, std::min<std::size_t>(32, end - first)) +
+                          "\" is not a latitude or longitude (1000 or more)");
+}
+
+// XML: the `lat` and `lon` attributes.
+core::Status checkXmlCoordinates(const std::string& xml, const std::filesystem::path& file) {
   const auto space = [&](std::size_t i) {
     return i < xml.size() && std::isspace(static_cast<unsigned char>(xml[i]));
   };
@@ -78,19 +93,61 @@ core::Status checkCoordinateMagnitudes(const std::string& xml, const std::filesy
       for (++i; space(i);) ++i;
       if (i >= xml.size() || (xml[i] != '"' && xml[i] != '\'')) continue;
       const std::size_t end = std::min(xml.find(xml[i], i + 1), xml.size());
-      const char* first = xml.data() + i + 1;
-      double v = 0.0;
-      const auto [ptr, ec] = std::from_chars(first, xml.data() + end, v);
-      if (ec == std::errc::invalid_argument || (ec == std::errc() && std::abs(v) < 1000.0))
-        continue;
-      const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n');
-      return core::parseError("OSM file " + file.string() + ":" + std::to_string(line) + ": " +
-                              key + "=\"" +
-                              std::string(first, std::min<std::size_t>(32, end - i - 1)) +
-                              "\" is not a latitude or longitude (1000 or more)");
+      ORFIELD_RETURN_IF_ERROR(checkCoordinate(xml, i + 1, end, key, file));
     }
   }
   return core::Status::ok();
+}
+
+// OPL: a node's `x` (lon) and `y` (lat) fields, and the locations a way's node list may carry
+// (`Nn1x8.39y48.98,n2...`). Fields are separated by spaces; tag text escapes its spaces and commas.
+core::Status checkOplCoordinates(const std::string& opl, const std::filesystem::path& file) {
+  std::size_t at = 0;
+  while (at < opl.size()) {
+    const std::size_t end = std::min(opl.find_first_of(" \n", at), opl.size());
+    const char kind = opl[at];
+    if (kind == 'x' || kind == 'y') {
+      ORFIELD_RETURN_IF_ERROR(checkCoordinate(opl, at + 1, end, std::string(1, kind), file));
+    } else if (kind == 'N') {
+      for (std::size_t i = at + 1; i < end; ++i) {
+        if (opl[i] != 'x' && opl[i] != 'y') continue;
+        const std::size_t stop = std::min(opl.find_first_of(",xy", i + 1), end);
+        ORFIELD_RETURN_IF_ERROR(checkCoordinate(opl, i + 1, stop, std::string(1, opl[i]), file));
+        i = stop - 1;
+      }
+    }
+    at = end + 1;
+  }
+  return core::Status::ok();
+}
+
+// The bytes libosmium's parser will read: a .gz or .bz2 file decompressed here (by libosmium's own
+// decompressors), so that the coordinate check sees them, at most kMaxOsmTextBytes.
+constexpr std::size_t kMaxOsmTextBytes = std::size_t{4} << 30;
+
+core::Expected<std::string> decompressedOsm(std::string bytes, osmium::io::file_compression c,
+                                            const std::filesystem::path& file) {
+  if (c == osmium::io::file_compression::none) return bytes;
+  if (bytes.size() >= std::numeric_limits<unsigned int>::max()) {
+    return core::parseError("OSM file " + file.string() + " is over 4 GiB compressed");
+  }
+  const auto d =
+      osmium::io::CompressionFactory::instance().create_decompressor(c, bytes.data(), bytes.size());
+  std::string text;
+  for (std::string chunk = d->read(); !chunk.empty(); chunk = d->read()) {
+    text += chunk;
+    if (text.size() > kMaxOsmTextBytes) {
+      return core::parseError("OSM file " + file.string() + " decompresses to more than 4 GiB");
+    }
+  }
+  return text;
+}
+
+core::Status checkCoordinateMagnitudes(const std::string& text, osmium::io::file_format format,
+                                       const std::filesystem::path& file) {
+  if (format == osmium::io::file_format::xml) return checkXmlCoordinates(text, file);
+  if (format == osmium::io::file_format::opl) return checkOplCoordinates(text, file);
+  return core::Status::ok();  // PBF and O5M store coordinates as integers
 }
 
 }  // namespace
@@ -177,14 +234,14 @@ core::Expected<RoadGraph> readOsmRoads(const std::filesystem::path& file,
     // still from the file name.
     std::ifstream in(file, std::ios::binary);
     if (!in) return core::ioError("cannot open OSM file " + file.string());
-    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     const osmium::io::File named(file.string());
-    if (named.format() == osmium::io::file_format::xml &&
-        named.compression() == osmium::io::file_compression::none) {
-      ORFIELD_RETURN_IF_ERROR(checkCoordinateMagnitudes(bytes, file));
-    }
-    osmium::io::File input(bytes.data(), bytes.size());
-    input.set_format(named.format()).set_compression(named.compression());
+    auto text = decompressedOsm(
+        std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()},
+        named.compression(), file);
+    if (!text) return text.status();
+    ORFIELD_RETURN_IF_ERROR(checkCoordinateMagnitudes(*text, named.format(), file));
+    osmium::io::File input(text->data(), text->size());
+    input.set_format(named.format()).set_compression(osmium::io::file_compression::none);
     osmium::io::Reader reader{input, osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};
     osmium::apply(reader, c);
     reader.close();

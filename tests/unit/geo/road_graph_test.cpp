@@ -2,6 +2,10 @@
 // real berlin (.osm.gz) and monaco (.osm.pbf) extracts.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <osmium/io/bzip2_compression.hpp>
+#include <osmium/io/gzip_compression.hpp>
+
 #include <fstream>
 #include <random>
 
@@ -122,6 +126,64 @@ TEST(RoadGraph, ACoordinateOfAThousandOrMoreIsAnErrorNamingItsLine) {
   auto ok = orfield::geo::readOsmRoads(fine);
   ASSERT_TRUE(ok) << ok.status().message();
   EXPECT_EQ(ok->nodes.size(), 2u);
+}
+
+// The same parser reads compressed XML and OPL: readOsmRoads decompresses .gz and .bz2 itself
+// (libosmium's decompressors) and checks the text, so the huge exponent is refused there too,
+// naming the line, and an ordinary compressed file reads as its uncompressed form.
+template <class Compressor>
+std::filesystem::path writeCompressed(const std::string& name, const std::string& text) {
+  const auto file = writeTemp(name, "");
+  const int fd = ::open(file.c_str(), O_WRONLY | O_TRUNC);
+  Compressor c{fd, osmium::io::fsync::no};
+  c.write(text);
+  c.close();
+  return file;
+}
+
+TEST(RoadGraph, AHugeCoordinateInGzipBzip2OrOplIsAnErrorNamingItsLine) {
+  const std::string bad = R"(<osm version="0.6">
+  <node id="1" lat="48.98" lon="8.39"/>
+  <node id="2" lat="48.98" lon="-8e9800"/>
+  <way id="5"><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/></way></osm>)";
+  const std::string want = ":3: lon=\"-8e9800\" is not a latitude or longitude (1000 or more)";
+  for (const auto& file :
+       {writeCompressed<osmium::io::GzipCompressor>("exponent.osm.gz", bad),
+        writeCompressed<osmium::io::Bzip2Compressor>("exponent.osm.bz2", bad),
+        writeTemp("exponent.opl",
+                  "n1 v1 x8.39 y48.98\nn2 v1 x8.39 y48e9800\n"
+                  "w5 v1 Thighway=residential Nn1,n2\n"),
+        writeTemp("inline.opl", "n1 v1 x8.39 y48.98\nw5 v1 Thighway=2x9999 Nn1x8.39y1e999,n2\n")}) {
+    auto g = orfield::geo::readOsmRoads(file);
+    ASSERT_FALSE(g) << file;
+    const std::string expected = file.extension() != ".opl"  ? want
+                                 : file.stem() == "exponent" ? ":2: y=\"48e9800\""
+                                                             : ":2: y=\"1e999\"";
+    EXPECT_NE(g.status().message().find(file.filename().string() + expected), std::string::npos)
+        << g.status().message();
+  }
+  auto plain = orfield::geo::readOsmRoads(writeTemp("small.osm", kSmallOsm));
+  ASSERT_TRUE(plain) << plain.status().message();
+  for (const auto& file : {writeCompressed<osmium::io::GzipCompressor>("small.osm.gz", kSmallOsm),
+                           writeCompressed<osmium::io::Bzip2Compressor>("small.osm.bz2", kSmallOsm),
+                           writeTemp("small.opl",
+                                     "n1 v1 x8.39 y48.98\nn2 v1 x8.39 y48.981\n"
+                                     "n3 v1 x8.391 y48.981\nn4 v1 x8.391 y48.98\n"
+                                     "w10 v1 Thighway=residential,lanes=2 Nn1,n2\n"
+                                     "w11 v1 Thighway=primary_link,oneway=-1 Nn2,n3\n"
+                                     "w12 v1 Thighway=hovercraft_lane Nn3,n4\n"
+                                     "w13 v1 Thighway=footway Nn4,n1\n")}) {
+    auto g = orfield::geo::readOsmRoads(file);
+    ASSERT_TRUE(g) << file << ": " << g.status().message();
+    EXPECT_EQ(g->nodes.size(), plain->nodes.size()) << file;
+    EXPECT_EQ(g->ways.size(), plain->ways.size()) << file;
+    EXPECT_NEAR(g->totalLengthM(), plain->totalLengthM(), 1e-6) << file;
+  }
+  const auto truncated = writeCompressed<osmium::io::GzipCompressor>("cut.osm.gz", kSmallOsm);
+  std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) / 2);
+  auto cut = orfield::geo::readOsmRoads(truncated);
+  ASSERT_FALSE(cut);
+  EXPECT_NE(cut.status().message().find("cut.osm.gz"), std::string::npos) << cut.status().message();
 }
 
 // Found by fuzz/fuzz_osm_pbf: libosmium kept the descriptor of every malformed PBF it failed
