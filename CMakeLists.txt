@@ -36,6 +36,10 @@ set(ORFIELD_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${ORFIELD_PLUGIN_INSTALL_DI
 set(ORFIELD_IN_TREE ON)
 include(OrfieldPlugin)
 
+# orfield/version.hpp (version, ABI numbers) for the framework, its plugins and the fuzz build.
+configure_file(framework/cmake/version.hpp.in
+               "${PROJECT_BINARY_DIR}/generated/include/orfield/version.hpp" @ONLY)
+
 # The fuzz preset builds the libFuzzer targets in fuzz/ and nothing else (clang, no plugins).
 option(ORFIELD_FUZZ "Build only the libFuzzer targets in fuzz/ (fuzz preset)" OFF)
 if(ORFIELD_FUZZ)

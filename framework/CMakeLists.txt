@@ -1,7 +1,5 @@
 # orfield::framework: core types, algorithms, I/O, config and the plugin host. Every plugin links
 # it; its public headers are the plugin API.
-configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/generated/include/orfield/version.hpp"
-               @ONLY)
 
 # Each area of framework/src/ lists its own sources (and private dependencies) in
 # src/<area>/sources.cmake, so that areas grow without touching each other's build files.

@@ -7,8 +7,6 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ORFIELD_FUZZ needs clang (libFuzzer): use the fuzz preset")
 endif()
 set(_san address,undefined)
-configure_file("${PROJECT_SOURCE_DIR}/framework/cmake/version.hpp.in"
-               "${PROJECT_BINARY_DIR}/generated/include/orfield/version.hpp" @ONLY)
 set(_src "${PROJECT_SOURCE_DIR}/framework/src")
 add_library(orfield_fuzz_parsers STATIC
   ${_src}/core/status.cpp

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <string_view>
 #include <unordered_map>
 
 #include "../io/markup_escape.hpp"
@@ -67,15 +68,16 @@ struct Collector : public osmium::handler::Handler {
 // 1000 or more (or beyond double) is an error naming the line and the key. Text that is not a
 // number is left to libosmium.
 core::Status checkCoordinate(const std::string& text, std::size_t first, std::size_t end,
-                             const std::string& key, const std::filesystem::path& file) {
+                             std::string_view key, const std::filesystem::path& file) {
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(text.data() + first, text.data() + end, v);
   if (ec == std::errc::invalid_argument || (ec == std::errc() && std::abs(v) < 1000.0)) {
     return core::Status::ok();
   }
   const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(first), '\n');
-  return core::parseError("OSM file " + file.string() + ":" + std::to_string(line) + ": " + key +
-                          "=\"" + text.substr(first, std::min<std::size_t>(32, end - first)) +
+  return core::parseError("OSM file " + file.string() + ":" + std::to_string(line) + ": " +
+                          std::string(key) + "=\"" +
+                          text.substr(first, std::min<std::size_t>(32, end - first)) +
                           "\" is not a latitude or longitude (1000 or more)");
 }
 
@@ -107,12 +109,14 @@ core::Status checkOplCoordinates(const std::string& opl, const std::filesystem::
     const std::size_t end = std::min(opl.find_first_of(" \n", at), opl.size());
     const char kind = opl[at];
     if (kind == 'x' || kind == 'y') {
-      ORFIELD_RETURN_IF_ERROR(checkCoordinate(opl, at + 1, end, std::string(1, kind), file));
+      ORFIELD_RETURN_IF_ERROR(
+          checkCoordinate(opl, at + 1, end, std::string_view(&opl[at], 1), file));
     } else if (kind == 'N') {
       for (std::size_t i = at + 1; i < end; ++i) {
         if (opl[i] != 'x' && opl[i] != 'y') continue;
         const std::size_t stop = std::min(opl.find_first_of(",xy", i + 1), end);
-        ORFIELD_RETURN_IF_ERROR(checkCoordinate(opl, i + 1, stop, std::string(1, opl[i]), file));
+        ORFIELD_RETURN_IF_ERROR(
+            checkCoordinate(opl, i + 1, stop, std::string_view(&opl[i], 1), file));
         i = stop - 1;
       }
     }

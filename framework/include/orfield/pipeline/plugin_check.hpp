@@ -5,10 +5,9 @@
 //   on the observation's grid, the same field twice, another grid followed or refused naming both;
 // * planner (on plan::straightCorridorField): a path from the ego along the road (ends > 15 m
 //   ahead, stays within 4.5 m of its centre), debug.energy = plan::FieldEnergy(field).path(path)
-//   or NaN (no energy claimed), the same seed gives the same
-//   path, the time budget respected (kPlannerBudgetMs + kPlannerBudgetSlackMs), empty/NaN/zero
-//   fields answered with a
-//   Status (never kInternal, never a throw);
+//   or NaN (no energy claimed), the same seed gives the same path, the time budget respected
+//   (kPlannerBudgetMs + kPlannerBudgetSlackMs), empty/NaN/zero fields answered with a Status
+//   (never kInternal, never a throw);
 // * driver: frames with finite poses and non-decreasing stamps, then kEndOfData (within
 //   `max_frames`), a null frame refused, the optional seek(0) replays the first frame, the
 //   optional publish() answers.
