@@ -2,10 +2,11 @@
 # Chaos test (issue 16): an ablation killed with SIGKILL at random moments loses and duplicates
 # nothing. The demo ablation (configs/ablation/demo.yaml, 12 pairs) on its first 40 frames runs
 # once uninterrupted; a second run in another folder is killed (kill -9, by its own pid) three
-# times, each a random 0.5-3 s after its setup ended (config.yaml written), and resumed with the
-# same --out each time, then run to its end. metrics.jsonl of both must hold the same rows apart
-# from the `times` object, every (frame, pair) exactly once. Bounded: every run is under
-# `timeout`, the whole test under ctest's TIMEOUT. Usage: chaos_test.sh ORFIELD_BINARY
+# times, each a random 0-2.5 s after that run completed its first new frame (so every kill lands
+# after progress, however loaded the machine), and resumed with the same --out each time, then
+# run to its end. metrics.jsonl of both must hold the same rows apart from the `times` object,
+# every (frame, pair) exactly once. Bounded: every run is under `timeout`, the whole test under
+# ctest's TIMEOUT. Usage: chaos_test.sh ORFIELD_BINARY
 set -uo pipefail
 cli=$1
 config=configs/ablation/demo.yaml
@@ -31,24 +32,29 @@ rows() { [ -f "$1/metrics.jsonl" ] && wc -l < "$1/metrics.jsonl" || echo 0; }
 ablate "$tmp/whole"
 expected=$(rows "$tmp/whole")
 [ "$expected" -eq 480 ] || fail "the uninterrupted run wrote $expected rows, not 40 frames x 12 pairs"
+pairs=12
 
 killed_mid_run=0
 for round in 1 2 3; do
-  rm -f "$tmp/chaos/config.yaml"  # written again by this run once its setup is done
+  # One more whole frame than the folder holds now (a resume drops a partial frame's rows).
+  target=$(( ($(rows "$tmp/chaos") / pairs + 1) * pairs ))
   "$cli" ablate "$config" --out "$tmp/chaos" --frames "$frames" --no-progress \
       > "$tmp/log_chaos_$round" 2>&1 &
   pid=$!
-  for _ in $(seq 1 600); do  # setup (plugins, the deep model) within 60 s
-    [ -f "$tmp/chaos/config.yaml" ] && break
+  # The kill moment is counted from this run's first new whole frame, not from a clock: on a
+  # loaded machine setup and the first frame take seconds, and a kill before any progress proves
+  # nothing.
+  for _ in $(seq 1 1200); do  # setup (plugins, the deep model) and one frame within 120 s
+    [ "$(rows "$tmp/chaos")" -ge "$target" ] && break
     kill -0 "$pid" 2>/dev/null || break
     sleep 0.1
   done
-  ms=$((500 + RANDOM % 2501))
+  ms=$((RANDOM % 2501))
   sleep "$((ms / 1000)).$(printf '%03d' $((ms % 1000)))"
   if kill -9 "$pid" 2>/dev/null; then
     wait "$pid" 2>/dev/null
     n=$(rows "$tmp/chaos")
-    echo "round $round: killed $ms ms after setup, $n of $expected rows in the folder"
+    echo "round $round: killed $ms ms after its first new frame, $n of $expected rows in the folder"
     [ "$n" -lt "$expected" ] && killed_mid_run=$((killed_mid_run + 1))
   else
     wait "$pid"; rc=$?
