@@ -6,7 +6,8 @@
 # after progress, however loaded the machine), and resumed with the same --out each time, then
 # run to its end. metrics.jsonl of both must hold the same rows apart from the `times` object,
 # every (frame, pair) exactly once. Bounded: every run is under `timeout`, the whole test under
-# ctest's TIMEOUT. Usage: chaos_test.sh ORFIELD_BINARY
+# ctest's TIMEOUT. The planners' time budget is raised so that the rows depend on the frames only,
+# not on the machine's load (below). Usage: chaos_test.sh ORFIELD_BINARY
 set -uo pipefail
 cli=$1
 config=configs/ablation/demo.yaml
@@ -28,6 +29,16 @@ ablate() {  # ablate OUT: one run to its end
   [ "$rc" -eq 0 ] || { tail -5 "$log"; fail "ablate $1 exited $rc"; }
 }
 rows() { [ -f "$1/metrics.jsonl" ] && wc -l < "$1/metrics.jsonl" || echo 0; }
+
+# Rows must not depend on the machine's load: every planner stops at its iterations or at
+# evaluation.time_budget_ms, whichever comes first, and a loaded machine reaches the demo's 100 ms
+# (a CI run did: one FS-IOr/RRT row differed). So both runs use the demo's own run-folder config
+# (absolute paths, every default merged) with a 10 s budget: the iterations always bind.
+timeout 300 "$cli" ablate "$config" --out "$tmp/probe" --frames 0:1 --no-progress --log-level warn \
+  > "$tmp/log_probe" 2>&1 || { tail -5 "$tmp/log_probe"; fail "the one-frame probe run failed"; }
+sed 's/^\(  time_budget_ms:\) 100$/\1 10000/' "$tmp/probe/config.yaml" > "$tmp/demo.yaml"
+grep -qx "  time_budget_ms: 10000" "$tmp/demo.yaml" || fail "no 'time_budget_ms: 100' in the probe's config.yaml"
+config=$tmp/demo.yaml
 
 ablate "$tmp/whole"
 expected=$(rows "$tmp/whole")
@@ -74,7 +85,32 @@ dups=$(jq -r "$key" "$tmp/chaos/metrics.jsonl" | sort | uniq -d | head -3)
 jq -cS 'del(.times)' "$tmp/whole/metrics.jsonl" | sort > "$tmp/whole.rows"
 jq -cS 'del(.times)' "$tmp/chaos/metrics.jsonl" | sort > "$tmp/chaos.rows"
 if ! cmp -s "$tmp/whole.rows" "$tmp/chaos.rows"; then
-  diff "$tmp/whole.rows" "$tmp/chaos.rows" | head -4 | cut -c1-300
+  python3 - "$tmp/whole.rows" "$tmp/chaos.rows" <<'PY'  # the first differing rows, key by key
+import json, sys
+def leaves(x, path=""):
+    if isinstance(x, dict):
+        for k, v in x.items():
+            yield from leaves(v, path + "." + k)
+    else:
+        yield path, x
+a, b = ([json.loads(l) for l in open(f)] for f in sys.argv[1:3])
+key = lambda r: (r["frame"], r["pair"])
+b_by = {key(r): r for r in b}
+shown = 0
+for r in a:
+    o = b_by.get(key(r))
+    if o == r:
+        continue
+    print("frame %s pair %s:" % key(r), "missing" if o is None else "")
+    if o is not None:
+        la, lb = dict(leaves(r)), dict(leaves(o))
+        for k in sorted(set(la) | set(lb)):
+            if la.get(k) != lb.get(k):
+                print("  %s: %s (uninterrupted) vs %s" % (k, str(la.get(k))[:80], str(lb.get(k))[:80]))
+    shown += 1
+    if shown == 3:
+        break
+PY
   fail "rows differ from the uninterrupted run"
 fi
 echo "PASS: $killed_mid_run of 3 kills mid-run, $expected rows identical to the uninterrupted run apart from times"

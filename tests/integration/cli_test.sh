@@ -154,11 +154,17 @@ case "$case_name" in
       [ -n "$(jq -r --arg t "$type" '.plugins[] | select(.type == $t) | .fingerprint' "$run_json")" ] \
         || fail "no fingerprint for $type"
     done
+    # The same rows need the planners' iterations to bind, not evaluation.time_budget_ms (100 ms,
+    # which a loaded machine reaches): the compared pair of runs gets a 10 s budget.
+    sed 's/^\(  time_budget_ms:\) 100$/\1 10000/' "$tmp/run/config.yaml" > "$tmp/unbounded.yaml"
+    grep -qx "  time_budget_ms: 10000" "$tmp/unbounded.yaml" || fail "no 'time_budget_ms: 100' in config.yaml"
+    "$cli" ablate "$tmp/unbounded.yaml" --frames 0:6 --out "$tmp/run_a" --no-progress \
+      --log-level error >/dev/null || fail "ablate of the unbounded config exited $?"
     mkdir "$tmp/elsewhere"
-    (cd "$tmp/elsewhere" && "$cli" ablate "$tmp/run/config.yaml" --frames 0:6 --out "$tmp/rerun" \
+    (cd "$tmp/elsewhere" && "$cli" ablate "$tmp/run_a/config.yaml" --frames 0:6 --out "$tmp/rerun" \
       --no-progress --log-level warn >/dev/null) || fail "re-running the run's config.yaml from another folder failed"
     strip='del(.times) | del(.. | .time_ms?, .iterations?)'
-    a=$(jq -cS "$strip" "$tmp/run/metrics.jsonl" | sort)
+    a=$(jq -cS "$strip" "$tmp/run_a/metrics.jsonl" | sort)
     b=$(jq -cS "$strip" "$tmp/rerun/metrics.jsonl" | sort)
     [ "$(wc -l <<<"$a")" -eq 72 ] || fail "expected 72 rows (6 frames x 12 pairs)"
     [ "$a" = "$b" ] || { diff <(echo "$a") <(echo "$b") | head -20; fail "the re-run's rows differ"; }

@@ -154,14 +154,15 @@ job_state() { timeout 10 scontrol -o show job "$1" 2>/dev/null | grep -o 'JobSta
 job_ended() { case "$(job_state "$1")" in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | PREEMPTED | DEADLINE | BOOT_FAIL) return 0 ;; esac; return 1; }
 job_running() { [ "$(job_state "$1")" = RUNNING ]; }
 
-# The town the cases run: Field-Bezier on two fields (deterministic rows), no pictures.
+# The town the cases run: Field-Bezier on two fields, no pictures. The 10 s budget keeps the rows
+# deterministic on a loaded machine: Field-Bezier stops at its candidates, never at the clock.
 write_config() {
   cat >"$tmp/town.yaml" <<EOF
 name: slurm_town
 seed: 7
 driver: {plugin: sim, config: $src_dir/configs/sim/european.yaml, seed: 7, frames: $1}
 observation: {free_space: labels, route_alignment: causal}
-evaluation: {metrics: paper, time_budget_ms: 100, viz_every: 0}
+evaluation: {metrics: paper, time_budget_ms: 10000, viz_every: 0}
 fields:
   IOr: {plugin: initial}
   Ne: {plugin: nearest}
