@@ -19,6 +19,7 @@ add_library(orfield_fuzz_parsers STATIC
   ${_src}/io/kitti_sequence.cpp
   ${_src}/io/gps_csv.cpp
   ${_src}/geo/enu.cpp
+  ${_src}/geo/osm_decompress.cpp
   ${_src}/geo/road_graph.cpp
   ${_src}/config/yaml_util.cpp
   ${_src}/config/param_schema.cpp
@@ -79,6 +80,7 @@ target_compile_options(orfield_fuzz_parsers PUBLIC -fsanitize=fuzzer-no-link,${_
                        -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 
 set(ORFIELD_FUZZ_TARGETS velodyne_bin labels poses calib times guidance gps_csv osm_xml osm_pbf
+    osm_opl osm_gz
     sim_config sample_header model_card param_schema experiment)
 foreach(_t IN LISTS ORFIELD_FUZZ_TARGETS)
   add_executable(fuzz_${_t} fuzz_${_t}.cpp)

@@ -29,6 +29,8 @@ smokeRuns() {
   case $1 in
     osm_xml) echo 9000 ;;
     osm_pbf) echo 18000 ;;
+    osm_opl) echo 6000 ;;
+    osm_gz) echo 3500 ;;
     experiment) echo 800 ;;
     sim_config) echo 90000 ;;
     param_schema) echo 150000 ;;

@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "../io/markup_escape.hpp"
+#include "osm_decompress.hpp"
 
 namespace orfield::geo {
 namespace {
@@ -125,28 +126,6 @@ core::Status checkOplCoordinates(const std::string& opl, const std::filesystem::
   return core::Status::ok();
 }
 
-// The bytes libosmium's parser will read: a .gz or .bz2 file decompressed here (by libosmium's own
-// decompressors), so that the coordinate check sees them, at most kMaxOsmTextBytes.
-constexpr std::size_t kMaxOsmTextBytes = std::size_t{4} << 30;
-
-core::Expected<std::string> decompressedOsm(std::string bytes, osmium::io::file_compression c,
-                                            const std::filesystem::path& file) {
-  if (c == osmium::io::file_compression::none) return bytes;
-  if (bytes.size() >= std::numeric_limits<unsigned int>::max()) {
-    return core::parseError("OSM file " + file.string() + " is over 4 GiB compressed");
-  }
-  const auto d =
-      osmium::io::CompressionFactory::instance().create_decompressor(c, bytes.data(), bytes.size());
-  std::string text;
-  for (std::string chunk = d->read(); !chunk.empty(); chunk = d->read()) {
-    text += chunk;
-    if (text.size() > kMaxOsmTextBytes) {
-      return core::parseError("OSM file " + file.string() + " decompresses to more than 4 GiB");
-    }
-  }
-  return text;
-}
-
 core::Status checkCoordinateMagnitudes(const std::string& text, osmium::io::file_format format,
                                        const std::filesystem::path& file) {
   if (format == osmium::io::file_format::xml) return checkXmlCoordinates(text, file);
@@ -239,7 +218,7 @@ core::Expected<RoadGraph> readOsmRoads(const std::filesystem::path& file,
     std::ifstream in(file, std::ios::binary);
     if (!in) return core::ioError("cannot open OSM file " + file.string());
     const osmium::io::File named(file.string());
-    auto text = decompressedOsm(
+    auto text = detail::decompressedOsm(
         std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()},
         named.compression(), file);
     if (!text) return text.status();

@@ -1,6 +1,7 @@
 # framework/src/geo: ENU frames (GeographicLib), OSM road graphs (libosmium), route registration.
 target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/enu.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/osm_decompress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/road_graph.cpp
   ${CMAKE_CURRENT_LIST_DIR}/route_registration.cpp
 )

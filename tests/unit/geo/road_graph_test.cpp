@@ -129,7 +129,7 @@ TEST(RoadGraph, ACoordinateOfAThousandOrMoreIsAnErrorNamingItsLine) {
 }
 
 // The same parser reads compressed XML and OPL: readOsmRoads decompresses .gz and .bz2 itself
-// (libosmium's decompressors) and checks the text, so the huge exponent is refused there too,
+// (zlib and libbz2) and checks the text, so the huge exponent is refused there too,
 // naming the line, and an ordinary compressed file reads as its uncompressed form.
 template <class Compressor>
 std::filesystem::path writeCompressed(const std::string& name, const std::string& text) {
@@ -179,11 +179,47 @@ TEST(RoadGraph, AHugeCoordinateInGzipBzip2OrOplIsAnErrorNamingItsLine) {
     EXPECT_EQ(g->ways.size(), plain->ways.size()) << file;
     EXPECT_NEAR(g->totalLengthM(), plain->totalLengthM(), 1e-6) << file;
   }
+  EXPECT_EQ(plain->nodes.size(), 4u);
+}
+
+// Two gzip members or bzip2 streams one after another (`cat`, pbzip2, lbzip2) are one file: all
+// of it is read, not the first part. A cut file is an error naming it, never a shorter map.
+template <class Compressor>
+std::filesystem::path writeInTwoParts(const std::string& name, const std::string& text) {
+  const auto a = writeCompressed<Compressor>(name + ".a", text.substr(0, text.size() / 2));
+  const auto b = writeCompressed<Compressor>(name + ".b", text.substr(text.size() / 2));
+  const auto file = writeTemp(name, "");
+  std::ofstream out(file, std::ios::binary);
+  out << std::ifstream(a, std::ios::binary).rdbuf() << std::ifstream(b, std::ios::binary).rdbuf();
+  return file;
+}
+
+TEST(RoadGraph, ConcatenatedStreamsAreReadWholeAndACutOneIsAnError) {
+  auto plain = orfield::geo::readOsmRoads(writeTemp("small.osm", kSmallOsm));
+  ASSERT_TRUE(plain) << plain.status().message();
+  for (const auto& file :
+       {writeInTwoParts<osmium::io::GzipCompressor>("two.osm.gz", kSmallOsm),
+        writeInTwoParts<osmium::io::Bzip2Compressor>("two.osm.bz2", kSmallOsm)}) {
+    auto g = orfield::geo::readOsmRoads(file);
+    ASSERT_TRUE(g) << file << ": " << g.status().message();
+    EXPECT_EQ(g->ways.size(), plain->ways.size()) << file;
+    EXPECT_NEAR(g->totalLengthM(), plain->totalLengthM(), 1e-6) << file;
+  }
   const auto truncated = writeCompressed<osmium::io::GzipCompressor>("cut.osm.gz", kSmallOsm);
   std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) / 2);
   auto cut = orfield::geo::readOsmRoads(truncated);
   ASSERT_FALSE(cut);
-  EXPECT_NE(cut.status().message().find("cut.osm.gz"), std::string::npos) << cut.status().message();
+  EXPECT_NE(cut.status().message().find("cut.osm.gz is truncated or corrupt gzip data"),
+            std::string::npos)
+      << cut.status().message();
+  const auto cut_bz2 =
+      writeCompressed<osmium::io::Bzip2Compressor>("cut.osm.bz2", std::string(kSmallOsm));
+  std::filesystem::resize_file(cut_bz2, std::filesystem::file_size(cut_bz2) / 2);
+  auto cut2 = orfield::geo::readOsmRoads(cut_bz2);
+  ASSERT_FALSE(cut2);
+  EXPECT_NE(cut2.status().message().find("cut.osm.bz2 is truncated or corrupt bzip2 data"),
+            std::string::npos)
+      << cut2.status().message();
 }
 
 // Found by fuzz/fuzz_osm_pbf: libosmium kept the descriptor of every malformed PBF it failed
