@@ -47,7 +47,7 @@ clean:
 # Sanitizers (docs/reliability.md): the asan preset (gcc, ASan + UBSan, -fno-sanitize-recover) in
 # build-asan/, no benchmarks; the unit, conformance and integration suites run under it, except
 # the tests listed in ASAN_EXCLUDE (each with its reason in docs/reliability.md).
-ASAN_EXCLUDE ?= ^(cli\.out_of_memory_is_a_message_and_exit_3_not_an_abort|cmake_export\..*|slurm\..*|cli\.ablate_killed_at_random_moments_resumes_to_the_same_rows|cli\.run_folder_config_reruns_from_anywhere)$$
+ASAN_EXCLUDE ?= ^(cli\.out_of_memory_is_a_message_and_exit_3_not_an_abort|cmake_export\..*|slurm\..*)$$
 ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1 \
             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
