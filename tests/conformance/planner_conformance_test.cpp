@@ -4,10 +4,7 @@
 // empty / NaN / all-zero fields give a Status (or a documented fallback), never a crash.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <set>
 
 #include "conformance_util.hpp"
@@ -184,15 +181,11 @@ TEST_P(PlannerConformance, TheTimeBudgetIsRespected) {
   ASSERT_TRUE(planner);
   const Scene s = leftTurnScene();
   plugin::PlanResult result;
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
-  ASSERT_TRUE(planner->plan(requestFor(s, pipeline::kPlannerBudgetMs), &result).isOk());
-  // The smaller of wall and process CPU time, as `orfield plugins check`: a loaded machine that
-  // preempts the call does not fail it; a planner whose worker threads run on is held to the wall.
-  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  const double ms = std::min(
-      cpu_ms,
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  core::Status status;
+  // Timed as `orfield plugins check` times it (the smaller of wall and process CPU time).
+  const double ms = pipeline::budgetMs(
+      [&] { status = planner->plan(requestFor(s, pipeline::kPlannerBudgetMs), &result); });
+  ASSERT_TRUE(status.isOk()) << status.toString();
   // The slack of `orfield plugins check` (pipeline/plugin_check.hpp): budgets are checked between
   // candidates / iterations, not inside them.
   EXPECT_LT(ms, pipeline::kPlannerBudgetMs + pipeline::kPlannerBudgetSlackMs);

@@ -1,9 +1,6 @@
 #include "orfield/pipeline/plugin_check.hpp"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 
 #include "orfield/config/yaml_util.hpp"
@@ -124,15 +121,9 @@ void checkPlanner(plugin::Planner& planner, Checks& c) {
       planner.plan(requestOn(obs, field, 2000.0), &b).isOk() && a.path.points == b.path.points;
   c.add("the same seed gives the same path", same, "the second path differs");
   plugin::PlanResult quick;
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();
-  const Status qs = planner.plan(requestOn(obs, field, kPlannerBudgetMs), &quick);
-  // The smaller of wall and process CPU time: a loaded machine that preempts the call does not
-  // fail it, and a planner with worker threads is held to the wall clock.
-  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  const double ms = std::min(
-      cpu_ms,
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  Status qs;
+  const double ms =
+      budgetMs([&] { qs = planner.plan(requestOn(obs, field, kPlannerBudgetMs), &quick); });
   const std::string budget = std::to_string(int(kPlannerBudgetMs));
   c.add("a " + budget + " ms budget returns a path within " + budget + " + " +
             std::to_string(int(kPlannerBudgetSlackMs)) + " ms (wall or CPU time)",

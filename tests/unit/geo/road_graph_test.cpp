@@ -8,6 +8,8 @@
 
 #include <fstream>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "orfield/geo/road_graph.hpp"
 
@@ -205,21 +207,17 @@ TEST(RoadGraph, ConcatenatedStreamsAreReadWholeAndACutOneIsAnError) {
     EXPECT_EQ(g->ways.size(), plain->ways.size()) << file;
     EXPECT_NEAR(g->totalLengthM(), plain->totalLengthM(), 1e-6) << file;
   }
-  const auto truncated = writeCompressed<osmium::io::GzipCompressor>("cut.osm.gz", kSmallOsm);
-  std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) / 2);
-  auto cut = orfield::geo::readOsmRoads(truncated);
-  ASSERT_FALSE(cut);
-  EXPECT_NE(cut.status().message().find("cut.osm.gz is truncated or corrupt gzip data"),
-            std::string::npos)
-      << cut.status().message();
-  const auto cut_bz2 =
-      writeCompressed<osmium::io::Bzip2Compressor>("cut.osm.bz2", std::string(kSmallOsm));
-  std::filesystem::resize_file(cut_bz2, std::filesystem::file_size(cut_bz2) / 2);
-  auto cut2 = orfield::geo::readOsmRoads(cut_bz2);
-  ASSERT_FALSE(cut2);
-  EXPECT_NE(cut2.status().message().find("cut.osm.bz2 is truncated or corrupt bzip2 data"),
-            std::string::npos)
-      << cut2.status().message();
+  const std::pair<std::filesystem::path, std::string> cut[] = {
+      {writeCompressed<osmium::io::GzipCompressor>("cut.osm.gz", kSmallOsm),
+       "cut.osm.gz is truncated or corrupt gzip data"},
+      {writeCompressed<osmium::io::Bzip2Compressor>("cut.osm.bz2", kSmallOsm),
+       "cut.osm.bz2 is truncated or corrupt bzip2 data"}};
+  for (const auto& [file, expected] : cut) {
+    std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+    auto g = orfield::geo::readOsmRoads(file);
+    ASSERT_FALSE(g) << file;
+    EXPECT_NE(g.status().message().find(expected), std::string::npos) << g.status().message();
+  }
 }
 
 // Found by fuzz/fuzz_osm_pbf: libosmium kept the descriptor of every malformed PBF it failed

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "budget_clock.hpp"
+#include "orfield/pipeline/plugin_check.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/field_filters.hpp"
 #include "orfield/plan/glibc_rand.hpp"
@@ -178,7 +178,7 @@ TEST(AuthorsRrt, ATinyBudgetReturnsABestEffortPath) {
       request.time_budget_ms = 1e-3;
       PlanResult result;
       orfield::core::Status status;
-      const double ms = orfield::test::budgetMs(
+      const double ms = orfield::pipeline::budgetMs(
           [&] { status = orfield::plan::planAuthorsRrt(request, params, &result); });
       ASSERT_TRUE(status.isOk());
       EXPECT_LT(ms, 50.0);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "budget_clock.hpp"
+#include "orfield/pipeline/plugin_check.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/field_rrt_star.hpp"
 #include "orfield/plan/synthetic_fields.hpp"
@@ -85,7 +85,7 @@ TEST(FieldRrtStar, RespectsTheTimeBudget) {
   request.time_budget_ms = 20.0;
   PlanResult result;
   orfield::core::Status status;
-  const double ms = orfield::test::budgetMs(
+  const double ms = orfield::pipeline::budgetMs(
       [&] { status = orfield::plan::planFieldRrtStar(request, params, &result); });
   ASSERT_TRUE(status.isOk());
   EXPECT_LT(ms, 20.0 + 15.0);
@@ -111,7 +111,7 @@ TEST(FieldRrtStar, ATinyBudgetReturnsABestEffortPathForEveryProfile) {
       request.time_budget_ms = 1e-3;
       PlanResult result;
       orfield::core::Status status;
-      const double ms = orfield::test::budgetMs(
+      const double ms = orfield::pipeline::budgetMs(
           [&] { status = orfield::plan::planFieldRrtStar(request, *params, &result); });
       ASSERT_TRUE(status.isOk()) << profile;
       EXPECT_LT(ms, 50.0) << profile;

@@ -18,6 +18,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -35,6 +38,21 @@ namespace orfield::pipeline {
 // iterations, not inside them, and a sanitized iteration is about three times as long.
 inline constexpr double kPlannerBudgetMs = 3.0;
 inline constexpr double kPlannerBudgetSlackMs = core::kAddressSanitizer ? 150.0 : 50.0;
+
+// The time `call` took as a budget check judges it [ms]: the smaller of its wall time and the
+// process CPU time. A loaded machine that preempts the call inflates only the wall time, so the
+// check does not depend on an idle machine; a planner that works on in worker threads past its
+// budget has CPU >= wall and is held to the wall clock.
+template <class Call>
+double budgetMs(Call&& call) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  call();
+  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return std::min(cpu_ms, wall_ms);
+}
 
 struct CheckOutcome {
   std::string name;  // what was checked, as a sentence
