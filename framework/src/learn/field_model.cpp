@@ -5,6 +5,8 @@
 
 #include "model_input.hpp"
 #include "networks.hpp"
+#include "orfield/observe/curve.hpp"
+#include "orfield/observe/initial_field.hpp"
 #include "salsanext.hpp"
 
 namespace orfield::learn {
@@ -48,11 +50,6 @@ core::Expected<FieldModel> FieldModel::load(const std::filesystem::path& weights
   return FieldModel(std::move(impl));
 }
 
-core::Expected<std::vector<float>> FieldModel::inputOf(const core::Observation& obs) const {
-  ORFIELD_RETURN_IF_ERROR(impl_->card.checkGrid(obs.geometry));
-  return stackChannels(obs, impl_->card.network.channelIndices());
-}
-
 core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<float>& input,
                                                              int threads) const {
   const ModelCard& c = impl_->card;
@@ -79,13 +76,51 @@ core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<f
   }
 }
 
+namespace {
+
+// The observation with its initial field and distance map rebuilt from the route window with
+// the card's curve (ModelCard::curve); an empty route window gives zero fields, as the observer's.
+core::Observation withCardCurve(const core::Observation& obs, const ModelCard& card) {
+  core::Observation out = obs;
+  observe::CurveParams params;
+  params.kind = *observe::parseCurveKind(card.curve);  // checked when the card was read
+  core::OrField field(obs.geometry);
+  core::Grid<float> distance(obs.geometry, 0.f);
+  if (auto curve = observe::fitCurve(obs.route_window, params)) {
+    observe::initialFieldFromCurve(*curve, obs.geometry, {}, &field, &distance);
+  }
+  out.initial_field = std::move(field);
+  out.distance_map = std::move(distance);
+  return out;
+}
+
+}  // namespace
+
+core::Expected<std::vector<float>> FieldModel::inputOf(const core::Observation& obs) const {
+  ORFIELD_RETURN_IF_ERROR(impl_->card.checkGrid(obs.geometry));
+  if (!impl_->card.curve.empty()) {
+    return stackChannels(withCardCurve(obs, impl_->card), impl_->card.network.channelIndices());
+  }
+  return stackChannels(obs, impl_->card.network.channelIndices());
+}
+
 core::Expected<core::OrField> FieldModel::predictField(const core::Observation& obs,
                                                        int threads) const {
   if (!obs.initial_field) {  // a -initial model still rotates the initial field
     return core::failedPrecondition(
         "the learned field rotates the initial field; the observation has none");
   }
-  auto input = inputOf(obs);
+  if (!impl_->card.curve.empty()) {
+    const core::Observation rebuilt = withCardCurve(obs, impl_->card);
+    return predictOn(rebuilt, threads);
+  }
+  return predictOn(obs, threads);
+}
+
+core::Expected<core::OrField> FieldModel::predictOn(const core::Observation& obs,
+                                                    int threads) const {
+  ORFIELD_RETURN_IF_ERROR(impl_->card.checkGrid(obs.geometry));
+  auto input = stackChannels(obs, impl_->card.network.channelIndices());
   if (!input) return input.status();
   auto delta = predictOffset(*input, threads);
   if (!delta) return delta.status();

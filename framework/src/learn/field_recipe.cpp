@@ -18,7 +18,10 @@ class FieldRecipe : public SampleRecipe {
  public:
   FieldRecipe(observe::ObserverParams observation, observe::TrainingLabelParams labels,
               int full_scans)
-      : observation_(std::move(observation)), labels_(labels), full_scans_(full_scans) {}
+      : observation_(std::move(observation)), labels_(labels), full_scans_(full_scans) {
+    labels_.curve = observation_.curve;  // the sample's initial field as inference builds it
+    labels_.initial = observation_.initial;
+  }
 
   core::Expected<std::shared_ptr<const PoolFrame>> load(const io::KittiSequence& sequence,
                                                         std::size_t index) const override {

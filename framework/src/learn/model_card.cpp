@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "orfield/io/atomic_file.hpp"
+#include "orfield/observe/curve.hpp"
 
 namespace orfield::learn {
 
@@ -101,6 +102,11 @@ core::Expected<ModelCard> ModelCard::read(const std::filesystem::path& file) {
     c.resolution_m = j.at("grid").at("resolution_m").get<double>();
     c.normalisation = j.value("normalisation", c.normalisation);
     c.output = j.value("output", c.output);
+    c.curve = j.value("curve", "");
+    if (!c.curve.empty()) {
+      auto kind = observe::parseCurveKind(c.curve);
+      if (!kind) return kind.status().withContext("model card " + file.string());
+    }
     c.framework_version = j.value("framework_version", "");
     c.parameters = integerOr<std::int64_t>(j, "parameters", 0);
     if (j.contains("training")) {
@@ -156,6 +162,7 @@ core::Status ModelCard::write(const std::filesystem::path& file) const {
                      {"wall_s", t.wall_s},
                      {"samples_per_s", t.samples_per_s},
                      {"command", t.command}}}};
+  if (!curve.empty()) j["curve"] = curve;
   return io::writeFileAtomic(file, j.dump(2) + "\n");
 }
 

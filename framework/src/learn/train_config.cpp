@@ -79,11 +79,20 @@ Status readData(const YAML::Node& d, const std::filesystem::path& dir, TrainConf
   return Status::ok();
 }
 
-Status readOptimiser(const YAML::Node& o, TrainConfig* c) {
-  ORFIELD_RETURN_IF_ERROR(onlyKeys(
-      o, "optimiser",
-      {"iterations", "batch_size", "lr", "head_lr", "weight_decay", "poly_power", "grad_clip"}));
+Status readOptimiser(const YAML::Node& o, const std::filesystem::path& dir, TrainConfig* c) {
+  ORFIELD_RETURN_IF_ERROR(onlyKeys(o, "optimiser",
+                                   {"iterations", "batch_size", "lr", "head_lr", "weight_decay",
+                                    "poly_power", "grad_clip", "init_from"}));
   if (!o) return Status::ok();
+  std::string init;
+  ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "init_from", &init));
+  if (!init.empty()) {
+    c->init_from =
+        std::filesystem::path(init).is_absolute() ? std::filesystem::path(init) : dir / init;
+    if (!std::filesystem::exists(c->init_from)) {
+      return core::notFound("optimiser.init_from: " + c->init_from.string() + " does not exist");
+    }
+  }
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "iterations", &c->iterations));
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "batch_size", &c->batch_size));
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "lr", &c->lr));
@@ -189,7 +198,7 @@ core::Expected<TrainConfig> TrainConfig::fromFile(const std::filesystem::path& f
     return fail(core::invalidArgument(
         "trajectory: is for the end-to-end network (network.architecture: trajectory_cnn)"));
   }
-  if (Status s = readOptimiser((*root)["optimiser"], &c); !s) return fail(s);
+  if (Status s = readOptimiser((*root)["optimiser"], dir, &c); !s) return fail(s);
   if (Status s = readRun((*root)["run"], &c); !s) return fail(s);
   c.data.seed = c.seed;
   if (Status s = c.validate(); !s) return fail(s);

@@ -111,6 +111,19 @@ Status saveWeights(torch::nn::Module& model, const std::filesystem::path& file) 
   return Status::ok();
 }
 
+// The weights of a finished run (model.pt) into `model`: the warm start of optimiser.init_from.
+Status loadWeights(const std::filesystem::path& file, torch::nn::Module& model) {
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(file.string());
+    model.load(archive);
+  } catch (const std::exception& e) {
+    return core::parseError("optimiser.init_from: cannot load " + file.string() + " (" +
+                            net::firstLine(e.what()) + "); it must be a model.pt of this network");
+  }
+  return Status::ok();
+}
+
 Status loadCheckpoint(const std::filesystem::path& file, torch::nn::Module& model,
                       torch::optim::AdamW& opt, long* it, long* samples, double* wall_s) {
   try {
@@ -201,6 +214,8 @@ ModelCard makeCard(const TrainConfig& c, long params) {
   card.cols = c.data.observation.bev.geometry.cols;
   card.resolution_m = c.data.observation.bev.geometry.resolution_m;
   card.framework_version = ORFIELD_VERSION_STRING;
+  if (!c.network.predictsTrajectory())
+    card.curve = observe::curveKindName(c.data.observation.curve.kind);
   card.parameters = params;
   for (const auto& t : c.data.towns) card.training.towns.push_back(t.name());
   card.training.validation_town = c.validation.name();
@@ -253,6 +268,9 @@ class Run {
       }
       ORFIELD_RETURN_IF_ERROR(writeLog(f_.log, log_));
       say("resumed at iteration " + std::to_string(it_) + " of " + std::to_string(c_.iterations));
+    } else if (!c_.init_from.empty()) {
+      ORFIELD_RETURN_IF_ERROR(loadWeights(c_.init_from, *model_.module));
+      say("initialised from " + c_.init_from.string());
     }
     return Status::ok();
   }

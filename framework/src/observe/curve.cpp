@@ -14,6 +14,10 @@ core::Expected<CurveKind> parseCurveKind(const std::string& name) {
                                "' is not one of: paper_quadratic, piecewise_cubic");
 }
 
+const char* curveKindName(CurveKind kind) {
+  return kind == CurveKind::kPiecewiseCubic ? "piecewise_cubic" : "paper_quadratic";
+}
+
 core::Status CurveParams::validate() const {
   if (quadratic_samples < 2 || quadratic_samples > 100000) {
     return core::invalidArgument("curve.quadratic_samples = " + std::to_string(quadratic_samples) +

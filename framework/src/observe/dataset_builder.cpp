@@ -32,6 +32,16 @@ core::Expected<TrainingLabelParams> labelParamsFromYaml(const YAML::Node& l,
   if (!l.IsMap()) return core::invalidArgument(origin + ": labels must be a map");
   for (const auto& kv : l) {
     const std::string k = kv.first.as<std::string>();
+    if (k == "field") {
+      std::string name;
+      ORFIELD_RETURN_IF_ERROR(readKey(l, "labels", k, &name).withContext(origin));
+      if (name != "gradient" && name != "route_tangent") {
+        return core::invalidArgument(origin + ": labels.field = '" + name +
+                                     "' is not one of: gradient, route_tangent");
+      }
+      p.field = name == "gradient" ? LabelField::kGradient : LabelField::kRouteTangent;
+      continue;
+    }
     double* dv = k == "min_route_m"          ? &p.min_route_m
                  : k == "shift_m"            ? &p.shift_m
                  : k == "rotation_noise_deg" ? &p.rotation_noise_deg
@@ -40,6 +50,7 @@ core::Expected<TrainingLabelParams> labelParamsFromYaml(const YAML::Node& l,
                  : k == "p_flip"             ? &p.p_flip
                  : k == "p_dropout"          ? &p.p_dropout
                  : k == "dropout_fraction"   ? &p.dropout_fraction
+                 : k == "route_rdp_m"        ? &p.route_rdp_m
                                              : nullptr;
     if (dv == nullptr)
       return core::invalidArgument(origin + ": labels." + k + " is not a known key");

@@ -9,7 +9,8 @@
 namespace orfield::observe {
 
 DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
-                            const std::vector<core::CellIndex>& sources) {
+                            const std::vector<core::CellIndex>& sources,
+                            const core::Grid<float>* step_cost) {
   const core::GridGeometry& g = mask.geometry();
   const float inf = std::numeric_limits<float>::infinity();
   DijkstraResult out{core::Grid<float>(g, inf), core::Grid<std::int8_t>(g, -1)};
@@ -30,6 +31,8 @@ DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
   float* cost = out.cost.data();
   std::int8_t* parent = out.parent.data();
   const std::uint8_t* m = mask.data();
+  const float* w =
+      (step_cost != nullptr && step_cost->geometry() == g) ? step_cost->data() : nullptr;
   for (const core::CellIndex& s : sources) {
     if (!g.contains(s)) continue;
     const std::int32_t k = static_cast<std::int32_t>(g.linearIndex(s));
@@ -52,7 +55,8 @@ DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
       if (nr < 0 || nr >= rows || nc < 0 || nc >= cols) continue;
       const std::int32_t nk = nr * cols + nc;
       if (m[nk] == 0) continue;
-      const float nd = d + ((n & 1) ? kDiag : 1.f);
+      const float step = (n & 1) ? kDiag : 1.f;
+      const float nd = d + (w != nullptr ? step * w[nk] : step);
       if (nd < cost[nk]) {
         cost[nk] = nd;
         parent[nk] = static_cast<std::int8_t>((n + 4) & 7);  // the step back towards k

@@ -10,6 +10,7 @@
 #include "orfield/observe/field_builders.hpp"
 #include "orfield/observe/grid_dijkstra.hpp"
 #include "orfield/observe/initial_field.hpp"
+#include "orfield/observe/route_window.hpp"
 
 namespace orfield::observe {
 
@@ -29,12 +30,16 @@ core::Status TrainingLabelParams::validate() const {
         "labels.border_cells >= 0, major_blind_cells >= 1 and "
         "min_frontier_cells >= 1 are required");
   }
+  if (!(route_rdp_m > 0.0 && route_rdp_m <= 10.0)) {
+    return core::invalidArgument("labels.route_rdp_m = " + std::to_string(route_rdp_m) +
+                                 " must be in (0, 10] m");
+  }
   if (!(min_route_m >= 0.0) || !(shift_m >= 0.0) || !(rotation_noise_deg >= 0.0)) {
     return core::invalidArgument(
         "labels.min_route_m, shift_m and rotation_noise_deg "
         "must be >= 0");
   }
-  return core::Status::ok();
+  return curve.validate();
 }
 
 core::Grid<std::int32_t> frontierClusters(const core::Grid<std::uint8_t>& free,
@@ -108,6 +113,51 @@ void warpSources(const core::GridGeometry& g, const Warp& w, std::vector<std::in
   }
 }
 
+// kRouteTangent: inside free space, every cell the Dijkstra reached takes the direction of the
+// nearest segment of the clean route (driving order, RDP-simplified); the rest stays the
+// gradient field's (outside: pointing back in).
+void useRouteTangent(const core::Grid<std::uint8_t>& free,
+                     const std::vector<core::CellIndex>& route_cells, double rdp_m,
+                     GradientField* label) {
+  const core::GridGeometry& g = free.geometry();
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(route_cells.size());
+  for (const core::CellIndex& c : route_cells) points.push_back(g.centreOf(c));
+  core::Path simplified;
+  for (std::size_t i : rdpIndices(points, rdp_m)) simplified.points.push_back(points[i]);
+  const core::OrField tangent = nearestSegmentField(simplified, g);
+  const Eigen::Vector2f* t = tangent.vectors().data();
+  Eigen::Vector2f* f = label->field.vectors().data();
+  std::uint8_t* sup = label->supervised.data();
+  const float* cost = label->dijkstra.cost.data();
+  const std::int8_t* parent = label->dijkstra.parent.data();
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    if (!free.data()[k]) continue;
+    const bool reached = cost[k] < 1e30f, source = reached && parent[k] < 0;
+    f[k] = t[k];
+    sup[k] = (reached && !source && t[k].norm() > 0.5f) ? 1 : 0;
+  }
+}
+
+// kRouteTangent: the route between the same frontiers along the middle of the road, as an OSM
+// way runs: Dijkstra whose steps cost up to 1 + kEdgePenalty near an edge, falling to 1 at
+// kCentreM from it, so the path neither cuts corners nor drifts diagonally across the road.
+std::vector<core::CellIndex> centreRoute(const core::Grid<std::uint8_t>& free,
+                                         const core::Grid<float>& free_distance,
+                                         core::CellIndex target, core::CellIndex start) {
+  constexpr double kCentreM = 3.0, kEdgePenalty = 8.0;
+  const core::GridGeometry& g = free.geometry();
+  core::Grid<float> cost(g, 1.f);
+  const double centre_cells = kCentreM / g.resolution_m;
+  for (std::size_t k = 0; k < cost.size(); ++k) {
+    const double d = std::isfinite(free_distance.data()[k]) ? free_distance.data()[k] : 1e9;
+    const double x = std::max(0.0, 1.0 - d / centre_cells);
+    cost.data()[k] = static_cast<float>(1.0 + kEdgePenalty * x * x);
+  }
+  const DijkstraResult d = gridDijkstra(free, {target}, &cost);
+  return traceToSource(d, start);
+}
+
 // Per-thread buffers kept between calls.
 struct Scratch {
   std::vector<std::int32_t> warp_src;
@@ -167,8 +217,11 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
     const DijkstraResult d = gridDijkstra(free, {centreCell(target)});
     for (std::size_t i = 1; i < order.size() && route_cells.empty(); ++i) {
       const core::CellIndex start = centreCell(order[i]);
-      if (d.reached(start) && d.cost.at(start) * g.resolution_m > p.min_route_m)
-        route_cells = traceToSource(d, start);
+      if (d.reached(start) && d.cost.at(start) * g.resolution_m > p.min_route_m) {
+        route_cells = p.field == LabelField::kRouteTangent
+                          ? centreRoute(free, free_distance, centreCell(target), start)
+                          : traceToSource(d, start);
+      }
     }
   }
   // Noise (the whole route shifted and turned) and the augmentation draw.
@@ -194,7 +247,10 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
     // Label field towards the target frontier, its mask, then warped like everything else.
     GradientFieldOptions label_options;
     label_options.free_distance = &free_distance;
-    const GradientField label = gradientField(free, cells[target], label_options);
+    GradientField label = gradientField(free, cells[target], label_options);
+    if (p.field == LabelField::kRouteTangent) {
+      useRouteTangent(free, route_cells, p.route_rdp_m, &label);
+    }
     const Eigen::Matrix2f lin = [&] {
       Eigen::Matrix2f f = Eigen::Matrix2f::Identity();
       if (warp.flip) f(1, 1) = -1.f;
@@ -223,9 +279,9 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
   }
   bool fitted = false;
   if (s.has_route) {
-    auto curve = fitCurve(s.route, {});
+    auto curve = fitCurve(s.route, p.curve);
     if (curve) {
-      initialFieldFromCurve(*curve, g, {}, &s.initial_field, &s.distance);
+      initialFieldFromCurve(*curve, g, p.initial, &s.initial_field, &s.distance);
       fitted = true;
     }
   }

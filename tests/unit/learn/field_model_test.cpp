@@ -147,5 +147,44 @@ TEST_F(FieldModelTest, ABadThreadCountIsRefused) {
   EXPECT_FALSE(m->predictOffset(std::vector<float>(10, 0.f), 1));
 }
 
+// A card that names its training curve: the input is rebuilt from the route window, so a stale or
+// wrong initial field in the observation does not reach the network; the old card format (no
+// curve) still reads the observation's own field.
+TEST_F(FieldModelTest, ACardWithACurveRebuildsTheInitialFieldFromTheRouteWindow) {
+  auto card = ModelCard::read(ModelCard::cardPathFor(weights()));
+  ASSERT_TRUE(card);
+  card->curve = "piecewise_cubic";
+  ASSERT_TRUE(card->write(ModelCard::cardPathFor(weights())).isOk());
+  auto m = FieldModel::load(weights());
+  ASSERT_TRUE(m) << m.status().toString();
+  EXPECT_EQ(m->card().curve, "piecewise_cubic");
+  core::Observation obs = test::roadObservation(test::tinyGrid());
+  obs.route_window.points = {{-2.0, 0.0}, {0.0, 0.0}, {2.0, 0.0}};  // along +x, as the field
+  auto a = m->inputOf(obs);
+  obs.initial_field = core::OrField::uniform(obs.geometry, {0.f, -1.f});  // wrong on purpose
+  auto b = m->inputOf(obs);
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->size(), b->size());
+  const std::size_t n = obs.geometry.cellCount();
+  for (std::size_t k = 0; k < n; ++k) {
+    ASSERT_NEAR((*a)[3 * n + k], (*b)[3 * n + k], 1e-6);
+    ASSERT_NEAR((*b)[3 * n + k], 1.f, 1e-4) << "cell " << k;  // the route's tangent, +x
+  }
+  auto f = m->predictField(obs, 1);
+  ASSERT_TRUE(f) << f.status().toString();
+}
+
+TEST_F(FieldModelTest, AnUnknownCurveInTheCardIsAParseErrorNamingIt) {
+  const auto card_file = ModelCard::cardPathFor(weights());
+  auto card = ModelCard::read(card_file);
+  ASSERT_TRUE(card);
+  card->curve = "spline9";
+  ASSERT_TRUE(card->write(card_file).isOk());
+  auto m = FieldModel::load(weights());
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.status().message().find("spline9"), std::string::npos) << m.status().message();
+  EXPECT_NE(m.status().message().find(card_file.filename().string()), std::string::npos);
+}
+
 }  // namespace
 }  // namespace orfield::learn

@@ -63,6 +63,43 @@ TEST(TrainConfig, NoTrainingOrValidationTownIsAnAblationTown) {
   }
 }
 
+// "<sim config stem>_s<seed>" of every town a training config trains or validates on.
+std::set<std::string> trainedTowns() {
+  std::set<std::string> towns;
+  for (const auto& f : filesIn(kSource / "configs/train")) {
+    auto c = TrainConfig::fromFile(f);
+    if (!c) continue;  // ShippedConfigsLoad reports it
+    std::vector<TownSpec> all = c->data.towns;
+    all.push_back(c->validation);
+    for (const TownSpec& t : all)
+      towns.insert(t.config.stem().string() + "_s" + std::to_string(t.seed));
+  }
+  return towns;
+}
+
+// configs/validation/ selects models: its towns are neither trained on nor evaluated on.
+TEST(TrainConfig, ModelSelectionTownsAreNeitherTrainingTownsNorEvaluationTowns) {
+  const std::set<std::string> evaluated = evaluatedTowns();
+  std::set<std::string> trained = trainedTowns();
+  // The training configs' own validation town may also be a model-selection town.
+  for (const auto& f : filesIn(kSource / "configs/train")) {
+    if (auto c = TrainConfig::fromFile(f)) {
+      trained.erase(c->validation.config.stem().string() + "_s" +
+                    std::to_string(c->validation.seed));
+    }
+  }
+  const auto files = filesIn(kSource / "configs/validation");
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files) {
+    const YAML::Node d = YAML::LoadFile(f.string())["driver"];
+    ASSERT_TRUE(d && d["plugin"].as<std::string>() == "sim") << f;
+    const std::filesystem::path sim = f.parent_path() / d["config"].as<std::string>();
+    const std::string town = sim.stem().string() + "_s" + std::to_string(d["seed"].as<long long>());
+    EXPECT_EQ(evaluated.count(town), 0u) << f << " selects on " << town << ", an evaluation town";
+    EXPECT_EQ(trained.count(town), 0u) << f << " selects on " << town << ", a training town";
+  }
+}
+
 class TrainConfigFile : public ::testing::Test {
  protected:
   std::filesystem::path write(const std::string& text) {
@@ -96,6 +133,15 @@ TEST_F(TrainConfigFile, MissingSimConfigIsNamed) {
       write("data: {towns: [{config: nowhere.yaml}], validation: " + town() + "}\n"));
   ASSERT_FALSE(c);
   EXPECT_NE(c.status().message().find("nowhere.yaml"), std::string::npos);
+}
+
+TEST_F(TrainConfigFile, AMissingWarmStartModelIsNamed) {
+  const std::string data = "data: {towns: [" + town() + "], validation: {config: " +
+                           (kSource / "configs/sim/suburban.yaml").string() + ", seed: 902}}\n";
+  auto c = TrainConfig::fromFile(write(data + "optimiser: {init_from: gone/model.pt}\n"));
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.status().message().find("optimiser.init_from"), std::string::npos);
+  EXPECT_NE(c.status().message().find("gone/model.pt"), std::string::npos);
 }
 
 TEST_F(TrainConfigFile, AbsurdValuesAreRefused) {

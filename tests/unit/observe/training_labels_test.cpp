@@ -4,6 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include <yaml-cpp/yaml.h>
+
+#include "orfield/observe/dataset_builder.hpp"
 #include "orfield/observe/dataset_format.hpp"
 #include "orfield/observe/training_labels.hpp"
 
@@ -59,6 +62,63 @@ TEST(TrainingLabels, SampleHasALongRouteAndAMaskThatSkipsRidgesAndTargets) {
     const float a = s->target_angle.at(g.cellOf({t, 2.0}));
     EXPECT_NEAR(std::abs(std::sin(2 * a)), 0.0, 0.1) << a;
   }
+}
+
+// Route-tangent labels: inside free space every reached cell (the road's centre ridge included)
+// takes the clean route's direction, the same for the whole straight leg; outside it still points
+// back into the road, as the gradient label does.
+TEST(TrainingLabels, RouteTangentLabelFollowsTheCleanRouteInsideAndPointsBackOutside) {
+  Crossroads x;
+  TrainingLabelParams p;
+  p.p_augment = 0.0;
+  p.shift_m = 0.0;
+  p.field = LabelField::kRouteTangent;
+  std::mt19937_64 rng(11);
+  auto s = makeTrainingSample(x.bev, x.free, x.blind, p, &rng);
+  ASSERT_TRUE(s.hasValue()) << s.status().message();
+  ASSERT_TRUE(s->has_route);
+  const auto& g = x.g;
+  // The route's first leg from its start frontier towards the crossing: one direction.
+  const Eigen::Vector2d start = s->route.points.front();
+  const Eigen::Vector2d towards_centre = -start.normalized();
+  // Along the road axis the start lies on (x or y), within a few degrees (the route's first
+  // vertex need not be on the axis); the same to within 0.01 rad across the whole leg.
+  const Eigen::Vector2d axis = std::abs(start.x()) > std::abs(start.y())
+                                   ? Eigen::Vector2d(towards_centre.x() > 0 ? 1 : -1, 0)
+                                   : Eigen::Vector2d(0, towards_centre.y() > 0 ? 1 : -1);
+  const double expected = std::atan2(axis.y(), axis.x());
+  std::vector<double> angles;
+  for (double along : {0.6, 0.8}) {
+    for (double side : {-3.0, 0.16, 3.0}) {  // across the road, the centre ridge included
+      const Eigen::Vector2d on_leg = start * along;
+      const Eigen::Vector2d normal(-towards_centre.y(), towards_centre.x());
+      const core::CellIndex c = g.cellOf(on_leg + side * normal);
+      ASSERT_EQ(x.free.at(c), 1);
+      EXPECT_EQ(s->mask.at(c), 1) << along << " " << side;
+      EXPECT_NEAR(std::remainder(s->target_angle.at(c) - expected, 2 * M_PI), 0.0, 0.1);
+      angles.push_back(s->target_angle.at(c));
+    }
+  }
+  for (double a : angles) EXPECT_NEAR(std::remainder(a - angles[0], 2 * M_PI), 0.0, 0.01);
+  // Outside the road (a wall cell beside the first leg) the label points towards the road.
+  const Eigen::Vector2d normal(-towards_centre.y(), towards_centre.x());
+  const Eigen::Vector2d wall = start * 0.7 + 6.0 * normal;
+  const core::CellIndex w = g.cellOf(wall);
+  ASSERT_EQ(x.free.at(w), 0);
+  const float a = s->target_angle.at(w);
+  const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+  EXPECT_LT(dir.dot(normal), -0.9);
+}
+
+TEST(TrainingLabels, AnUnknownLabelFieldIsNamed) {
+  auto p = labelParamsFromYaml(YAML::Load("{field: skeleton}"), "train.yaml");
+  ASSERT_FALSE(p);
+  EXPECT_NE(p.status().message().find("labels.field = 'skeleton'"), std::string::npos)
+      << p.status().message();
+  auto ok = labelParamsFromYaml(YAML::Load("{field: route_tangent, route_rdp_m: 0.3}"), "t.yaml");
+  ASSERT_TRUE(ok) << ok.status().message();
+  EXPECT_EQ(ok->field, LabelField::kRouteTangent);
+  EXPECT_FALSE(labelParamsFromYaml(YAML::Load("{route_rdp_m: -1}"), "t.yaml"));
 }
 
 TEST(TrainingLabels, AugmentationWarpsInverselyWithoutHoles) {

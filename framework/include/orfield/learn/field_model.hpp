@@ -34,13 +34,15 @@ class ORFIELD_API FieldModel {
   // delta [H, W] for an input [C, H, W] (row-major), evaluation mode, `threads` LibTorch threads.
   core::Expected<std::vector<float>> predictOffset(const std::vector<float>& input,
                                                    int threads) const;
-  // The learned field on the observation's grid.
+  // The learned field on the observation's grid. A card with a `curve` rebuilds the initial
+  // field and distance map from the route window with that curve first (ModelCard::curve).
   core::Expected<core::OrField> predictField(const core::Observation& obs, int threads) const;
 
   struct Impl;
 
  private:
   explicit FieldModel(std::unique_ptr<Impl> impl);
+  core::Expected<core::OrField> predictOn(const core::Observation& obs, int threads) const;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -45,6 +45,11 @@ struct ORFIELD_API ModelCard {
       "none: BEV channels in [0, 1], initial field unit (x, y body frame), distance map "
       "1 - d / (half grid side) clipped to [0, 1]";
   std::string output = "angle offset delta in half-turns, field angle = initial angle + pi delta";
+  // The route curve the initial-field input was built with in training (observe::CurveKind
+  // name). "" (cards before it was recorded): the observation's own initial field is used; else
+  // the field source rebuilds the initial field and distance map from the observation's route
+  // window with this curve, so the network sees at inference what it saw in training.
+  std::string curve;
   TrainingRecord training;
   std::string framework_version;
   long parameters = 0;

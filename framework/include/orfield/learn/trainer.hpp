@@ -35,7 +35,10 @@ struct ORFIELD_API TrainConfig {
   double weight_decay = 1e-4;
   double poly_power = 0.9;  // lr (1 - it / iterations)^power
   double grad_clip = 1.0;   // full-model L2 norm
-  int threads = 1;          // LibTorch intra-op threads (the workers take the other cores)
+  // Warm start: the weights of a model.pt of the same network (a fresh optimiser and schedule);
+  // "" = random initialisation. Ignored on --resume (the checkpoint holds the weights).
+  std::filesystem::path init_from;
+  int threads = 1;  // LibTorch intra-op threads (the workers take the other cores)
   int log_every = 20;
   int validate_every = 200;
   int checkpoint_every = 100;
@@ -50,7 +53,8 @@ struct ORFIELD_API TrainConfig {
   // Sections: name, seed, network, data (towns, validation, validation_samples, pool_frames,
   // uses_per_frame, workers, full_scans, town_cache), observation, labels, trajectory
   // (mirror_probability, route_shift_m, route_rotate_deg, min_future_m), optimiser
-  // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip), run (threads,
+  // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip,
+  // init_from), run (threads,
   // log_every, validate_every, checkpoint_every, keep_best). Paths resolve against the file's
   // folder.
   static core::Expected<TrainConfig> fromFile(const std::filesystem::path& file);

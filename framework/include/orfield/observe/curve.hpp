@@ -16,6 +16,7 @@ enum class CurveKind { kPaperQuadratic, kPiecewiseCubic };
 
 // "paper_quadratic" | "piecewise_cubic"; anything else is an error naming the value.
 ORFIELD_API core::Expected<CurveKind> parseCurveKind(const std::string& name);
+ORFIELD_API const char* curveKindName(CurveKind kind);  // the name parseCurveKind reads
 
 struct ORFIELD_API CurveParams {
   CurveKind kind = CurveKind::kPaperQuadratic;

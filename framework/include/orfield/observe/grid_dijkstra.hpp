@@ -22,9 +22,11 @@ struct DijkstraResult {
 };
 
 // Runs from `sources` (cells outside the grid or the mask are ignored) over cells with
-// mask != 0.
+// mask != 0. `step_cost` (optional, >= 1 per cell, on the mask's grid): every step into a cell is
+// multiplied by that cell's value, e.g. to keep paths away from the free-space edges.
 ORFIELD_API DijkstraResult gridDijkstra(const core::Grid<std::uint8_t>& mask,
-                                        const std::vector<core::CellIndex>& sources);
+                                        const std::vector<core::CellIndex>& sources,
+                                        const core::Grid<float>* step_cost = nullptr);
 
 // The back-traced cell path from `from` to the nearest source (empty when unreached).
 ORFIELD_API std::vector<core::CellIndex> traceToSource(const DijkstraResult& result,

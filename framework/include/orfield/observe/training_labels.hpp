@@ -14,8 +14,18 @@
 #include "orfield/core/typed_grid.hpp"
 #include "orfield/export.hpp"
 #include "orfield/observe/bev_raster.hpp"
+#include "orfield/observe/curve.hpp"
+#include "orfield/observe/initial_field.hpp"
 
 namespace orfield::observe {
+
+// What the label field is inside free space. kGradient: the paper's EDT iso-line field towards
+// the target frontier (the Gr. field). kRouteTangent: the direction of the nearest segment of the
+// clean synthetic route (before its noise; RDP-simplified), i.e. the Ne. field of the route the
+// noisy one was made from; that route runs along the middle of the road (a Dijkstra that keeps
+// off the free-space edges), as an OSM way does, not the shortest path's corner-cutting line.
+// Outside free space both point back in (the Gr. field's outside part).
+enum class LabelField { kGradient, kRouteTangent };
 
 struct ORFIELD_API TrainingLabelParams {
   int border_cells = 8;           // free cells this close to the edge are frontier
@@ -30,6 +40,12 @@ struct ORFIELD_API TrainingLabelParams {
   double p_flip = 0.5;            //   mirror of the column axis (left <-> right)
   double p_dropout = 0.5;         //   up to dropout_fraction of the BEV cells zeroed
   double dropout_fraction = 0.25;
+  LabelField field = LabelField::kGradient;  // `field: gradient | route_tangent`
+  double route_rdp_m = 1.0;                  // kRouteTangent: RDP tolerance of the clean route
+  // The initial field of the sample is built as the observation builds it at inference (the
+  // training config's `observation:` curve and distance settings, not keys of `labels:`).
+  CurveParams curve;
+  InitialFieldParams initial;
 
   core::Status validate() const;
 };
@@ -43,7 +59,7 @@ ORFIELD_API core::Grid<std::int32_t> frontierClusters(const core::Grid<std::uint
 
 struct TrainingSample {
   BevGrid bev;                     // 3 channels, augmented
-  core::OrField initial_field;     // from the noisy, augmented route (paper quadratic)
+  core::OrField initial_field;     // from the noisy, augmented route (params.curve)
   core::Grid<float> distance;      // distance map, clipped to [0, 1]
   core::Grid<float> target_angle;  // atan2(v_y, v_x) of the label field, body frame [rad]
   core::Grid<std::uint8_t> mask;   // 1 = supervised

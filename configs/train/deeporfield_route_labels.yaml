@@ -1,0 +1,58 @@
+# Recipe v2, variant C (docs/deep-field.md, "Why DOr. could not beat IOr."): deeporfield_finetune.yaml
+# with route-tangent labels (labels.field: route_tangent). The paper's label inside free space is
+# the Gr. field (EDT iso-lines towards the target frontier), and Gr./Gr.' plan worse than the
+# network's own input IOr. on every sim town measured, so a network that learns its labels well
+# cannot beat IOr. This label is the direction of the nearest segment of the clean synthetic
+# route (before its +-16 m noise): the network learns to undo the route's error with the BEV.
+# Outside free space the label still points back in. Same budget and towns as variants A and B.
+#   orfield train configs/train/deeporfield_route_labels.yaml --out runs/train_route_labels
+name: deeporfield
+description: CPU-lean DeepOrField, inputs bev + initial + distance.
+seed: 5
+network:
+  architecture: salsanext_lean      # base_channels 16, downsample 8, depth 1, context_blocks 2
+  inputs: full                      # bev, initial, distance
+data:
+  towns:
+    - {config: ../sim/european.yaml, seed: 101, frames: 400}
+    - {config: ../sim/european.yaml, seed: 102, frames: 400}
+    - {config: ../sim/european.yaml, seed: 103, frames: 400, lidar: livox_mid360}
+    - {config: ../sim/european.yaml, seed: 104, frames: 400}
+    - {config: ../sim/suburban.yaml, seed: 105, frames: 400}
+    - {config: ../sim/suburban.yaml, seed: 106, frames: 400}
+    - {config: ../sim/suburban.yaml, seed: 107, frames: 400, lidar: livox_mid360}
+    - {config: ../sim/suburban.yaml, seed: 108, frames: 400}
+    - {config: ../sim/demo_town.yaml, seed: 111, frames: 300}
+    - {config: ../sim/demo_town.yaml, seed: 112, frames: 300}
+    - {config: ../sim/demo_town.yaml, seed: 113, frames: 300, lidar: livox_mid360}
+    - {config: ../sim/demo_town.yaml, seed: 114, frames: 300}
+    - {config: ../sim/european.yaml, seed: 121, frames: 300}
+    - {config: ../sim/european.yaml, seed: 122, frames: 300}
+    - {config: ../sim/suburban.yaml, seed: 123, frames: 300}
+    - {config: ../sim/suburban_kitti.yaml, seed: 124, frames: 300}
+  validation: {config: ../sim/suburban.yaml, seed: 201, frames: 200}
+  validation_samples: 256
+  pool_frames: 160
+  uses_per_frame: 8
+  workers: 1
+  full_scans: 6
+  town_cache: ../../runs/train_towns   # recorded once, shared by every training config
+labels:
+  shift_m: 16.0
+  field: route_tangent      # the clean route's direction inside free space (not the Gr. field)
+  p_augment: 0.5
+optimiser:
+  init_from: ../../models/checkpoints/deeporfield_14000.pt   # the 14000-iteration model (step 2)
+  iterations: 3000
+  batch_size: 8
+  lr: 5.0e-4
+  head_lr: 5.0e-5
+  weight_decay: 1.0e-4
+  poly_power: 0.9
+  grad_clip: 1.0
+run:
+  threads: 1
+  log_every: 20
+  validate_every: 250
+  checkpoint_every: 100
+  keep_best: true

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Reproduces the shipped DeepOrField model (models/deeporfield.pt + .json) from scratch, in the
+# three steps docs/deep-field.md describes, into runs/repro_deeporfield/ (about 2 h on 2 cores):
+#   1. configs/train/deeporfield.yaml           8000 iterations from random weights
+#   2. configs/train/deeporfield_long.yaml      the same run continued to 14000 (--resume)
+#   3. configs/train/deeporfield_finetune.yaml  3000 iterations of recipe v2 from step 2's model
+# Step 3's config starts from the committed step-2 model (models/checkpoints/); here it starts
+# from this script's own step 2 instead. Every step resumes when its folder holds a checkpoint,
+# so a killed run goes on where it stopped. Usage: scripts/train-deeporfield.sh [OUT_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cli=build/bin/orfield
+[ -x "$cli" ] || { echo "train-deeporfield: $cli is missing (run make build)" >&2; exit 1; }
+out="${1:-runs/repro_deeporfield}"
+mkdir -p "$out"
+
+# Trains CONFIG into DIR, resuming when DIR already holds a checkpoint.
+train() {
+  local config="$1" dir="$2"
+  if [ -f "$dir/model.pt" ]; then echo "== $dir: done"; return; fi
+  local resume=()
+  [ -f "$dir/checkpoint.pt" ] && resume=(--resume)
+  echo "== $config -> $dir ${resume[*]}"
+  "$cli" train "$config" --out "$dir" --no-progress "${resume[@]}"
+}
+
+train configs/train/deeporfield.yaml "$out/step1"
+if [ ! -f "$out/step2/checkpoint.pt" ]; then  # step 2 continues step 1's checkpoint
+  mkdir -p "$out/step2"
+  cp "$out/step1/checkpoint.pt" "$out/step1/train.jsonl" "$out/step2/"
+fi
+train configs/train/deeporfield_long.yaml "$out/step2"
+
+# Step 3 from this run's step 2: the config with init_from pointing at it (absolute path).
+step3_config="$out/deeporfield_finetune.yaml"
+sed "s|^  init_from: .*|  init_from: $(realpath "$out/step2/model.pt")|" \
+    configs/train/deeporfield_finetune.yaml > "$step3_config"
+sed -i "s|\.\./sim/|$(realpath configs/sim)/|; s|town_cache: \.\./\.\./runs/train_towns|town_cache: $(realpath -m runs/train_towns)|" \
+    "$step3_config"
+train "$step3_config" "$out/step3"
+echo "train-deeporfield: the model is $out/step3/model.pt (+ model.json); copy both to models/deeporfield.{pt,json} to ship it"
