@@ -1,9 +1,25 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package orfield needs. Idempotent: when all packages are already
-# present it does nothing (no apt-get update, no root needed). Non-interactive.
+# Installs the Debian 12 packages an orfield make target needs. Idempotent: when all packages of
+# the profile are already present it does nothing (no apt-get update, no root needed).
+# Non-interactive.
+#
+# Usage: scripts/install-deps.sh [demo|test]   (default: test)
+#   demo  what `make demo` needs: the toolchain and the libraries the CLI, liborfield* and the
+#         bundled plugins link (GoogleTest and Google Benchmark too: configure finds them).
+#   test  everything (`make test`, `make deps`, CI): demo plus the tools the test suite runs
+#         (python3-yaml, ctags), Slurm, ROS 1 (the ros1 driver), clang (fuzzing) and Chromium.
 set -euo pipefail
 
-PACKAGES=(
+profile="${1:-test}"
+case "$profile" in
+  demo | test) ;;
+  *)
+    echo "install-deps: unknown profile '$profile' (demo or test)" >&2
+    exit 2
+    ;;
+esac
+
+DEMO_PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git
   # maths, planning, optimisation, perception
@@ -17,6 +33,9 @@ PACKAGES=(
   libembree-dev libtorch-dev libjemalloc-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+TEST_PACKAGES=(
   # tools used by the test suite
   python3 python3-yaml universal-ctags
   # the Slurm integration test (tests/integration/slurm_test.sh runs its own one-node cluster;
@@ -32,6 +51,9 @@ PACKAGES=(
   chromium
 )
 
+PACKAGES=("${DEMO_PACKAGES[@]}")
+if [ "$profile" = test ]; then PACKAGES+=("${TEST_PACKAGES[@]}"); fi
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -40,11 +62,11 @@ for p in "${PACKAGES[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  echo "install-deps ($profile): all ${#PACKAGES[@]} packages present"
   exit 0
 fi
 
-echo "install-deps: installing ${#missing[@]} package(s): ${missing[*]}"
+echo "install-deps ($profile): installing ${#missing[@]} package(s): ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then
   if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
