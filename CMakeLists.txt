@@ -34,6 +34,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 set(ORFIELD_PLUGIN_INSTALL_DIR "lib/orfield/plugins")
 set(ORFIELD_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${ORFIELD_PLUGIN_INSTALL_DIR}")
 set(ORFIELD_IN_TREE ON)
+# orfield_runtime: what the CLI needs to run (`make demo`); targets join it through
+# orfield_register_runtime() (cmake/OrfieldPlugin.cmake), every bundled plugin included.
+add_custom_target(orfield_runtime)
 include(OrfieldPlugin)
 
 # orfield/version.hpp (version, ABI numbers) for the framework, its plugins and the fuzz build.

@@ -1,7 +1,24 @@
 # Thin front door: every target delegates to CMake presets (see CMakePresets.json).
 # `make test` and `make demo` work alone on a fresh Debian 12 machine: they install missing
 # packages first (scripts/install-deps.sh is idempotent and does nothing when all are present).
+#
+# What each target installs and builds (docs/building.md has the measured times):
+#   make deps        installs every package (install-deps.sh test): what test/CI need
+#   make demo        installs the demo profile (no Chromium, Slurm, ROS, clang), builds
+#                    orfield_runtime (the CLI, liborfield, liborfield_learn, the bundled
+#                    plugins, the models), runs scripts/demo.sh; no tests, no benchmarks
+#   make runtime     the same build without running the demo
+#   make build       installs everything, builds every target of $(PRESET) in build/
+#                    (tests and benchmarks included)
+#   make test        make build, then the whole ctest suite
+#   make bench       make build, then every benchmark program (scripts/bench.sh)
+#   make install     make build, then cmake --install
+#   make asan-build  build-asan/: the asan preset (framework, plugins, CLI, tests; no benchmarks)
+#   make asan-test   asan-build, then the suites under ASan + UBSan (below)
+#   make fuzz-build  build-fuzz/: the libFuzzer targets only (fuzz preset)
+#   make fuzz-smoke  fuzz-build, then each target for its smoke count (CI); make fuzz: longer
 
+SHELL  := bash
 PRESET ?= release
 PREFIX ?=
 JOBS   ?= $(shell nproc)
@@ -11,25 +28,45 @@ BUILD  := build
 # run, a second worktree) reuses this one's objects.
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
+# Precompiled headers (ORFIELD_PCH, cmake/OrfieldCompilerOptions.cmake): ccache caches the
+# files that use one only with this sloppiness (the ccache manual, "Precompiled headers"); the
+# .gch is built in the same build, so it is always newer than the compiler's start.
+export CCACHE_SLOPPINESS := pch_defines,time_macros,include_file_mtime,include_file_ctime
 
-.PHONY: all deps configure build test demo bench install format clean asan-build asan-test \
-        fuzz-build fuzz fuzz-smoke
+.PHONY: all deps configure build runtime test demo bench install format clean asan-build \
+        asan-test fuzz-build fuzz fuzz-smoke
 
 all: build
 
+# The install-deps.sh profile: everything, except for what `make demo` / `make runtime` need
+# (a target-specific value, inherited by their prerequisites configure and deps).
+DEPS ?= test
+demo runtime: DEPS := demo
+
 deps:
-	@bash scripts/install-deps.sh
+	@bash scripts/install-deps.sh $(DEPS)
 
 configure: deps
 	@cmake --preset $(PRESET) $(if $(PREFIX),-DCMAKE_INSTALL_PREFIX=$(PREFIX))
 
+# PRESET=ci: the release flags (shared ccache entries), warnings fail the build afterwards
+# (scripts/check-warnings.sh on the build's log).
+ifeq ($(PRESET),ci)
+build: configure
+	@set -o pipefail; cmake --build $(BUILD) -j $(JOBS) 2>&1 | tee $(BUILD)/build.log
+	@bash scripts/check-warnings.sh $(BUILD)/build.log
+else
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+endif
+
+runtime: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target orfield_runtime
 
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-demo: build
+demo: runtime
 	@bash scripts/demo.sh
 
 bench: build

@@ -10,6 +10,15 @@
 
 set(_ORFIELD_PLUGIN_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
 
+# orfield_register_runtime(<target>...): adds <target> to `orfield_runtime`, the in-tree custom
+# target that `make demo` builds (the CLI, liborfield*, the bundled plugins; no tests or
+# benchmarks). Does nothing outside the orfield tree (a third-party plugin project).
+function(orfield_register_runtime)
+  if(ORFIELD_IN_TREE AND TARGET orfield_runtime)
+    add_dependencies(orfield_runtime ${ARGN})
+  endif()
+endfunction()
+
 function(orfield_add_plugin type)
   cmake_parse_arguments(ARG "NOT_BUNDLED" "SCHEMA;OUTPUT_DIRECTORY" "SOURCES;LINK" ${ARGN})
   if(NOT type MATCHES "^[a-z][a-z0-9_]*$")
@@ -54,6 +63,7 @@ function(orfield_add_plugin type)
   endif()
   if(ORFIELD_IN_TREE AND NOT ARG_NOT_BUNDLED)
     set_property(GLOBAL APPEND PROPERTY ORFIELD_PLUGIN_TYPES ${type})
+    orfield_register_runtime(${target})
     if(NOT ORFIELD_SKIP_PLUGIN_INSTALL)
       install(TARGETS ${target} LIBRARY DESTINATION lib/orfield/plugins)
     endif()

@@ -17,3 +17,5 @@ option(ORFIELD_LINK_JEMALLOC "Link the CLI with jemalloc when it is installed" O
 if(ORFIELD_JEMALLOC AND ORFIELD_LINK_JEMALLOC)
   target_link_libraries(orfield_cli PRIVATE ${ORFIELD_JEMALLOC})
 endif()
+# `make demo` builds the CLI, and with it liborfield and liborfield_learn, through orfield_runtime.
+orfield_register_runtime(orfield_cli)
