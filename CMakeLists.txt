@@ -61,6 +61,9 @@ set(ORFIELD_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Real KITTI/OSM data; tests that need it skip when it is absent")
 
 add_subdirectory(framework)
+if(ORFIELD_BUILD_TESTS)
+  add_subdirectory(tests/pch)  # the test programs' precompiled header, before the plugin tests
+endif()
 add_subdirectory(plugins)
 add_subdirectory(apps)
 if(ORFIELD_BUILD_TESTS)

@@ -24,6 +24,7 @@ function(orfield_add_plugin_test type source)
     add_dependencies(${_name} orfield_plugin_${_need})
   endforeach()
   orfield_set_warnings(${_name})
+  orfield_reuse_test_pch(${_name})
   add_test(NAME ${_name} COMMAND ${_name})
 endfunction()
 
