@@ -10,6 +10,9 @@ orfield_add_test(drive_test SOURCES drive_test.cpp)
 orfield_add_test(slurm_jobs_test SOURCES slurm_jobs_test.cpp)
 orfield_add_test(frame_stream_seek_test SOURCES frame_stream_seek_test.cpp)
 orfield_add_test(shard_seek_test SOURCES shard_seek_test.cpp)
+# Without the test programs' precompiled header: with it GCC 12 inlines std::string's operator+
+# differently here and warns falsely (-Warray-bounds), which the ci preset's check would fail on.
+set_source_files_properties(shard_seek_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 orfield_add_test(serve_loop_test SOURCES serve_loop_test.cpp)
 orfield_add_test(run_report_test SOURCES run_report_test.cpp)
 orfield_add_test(serve_test SOURCES serve_test.cpp)
