@@ -3,7 +3,8 @@
 # packages first (scripts/install-deps.sh is idempotent and does nothing when all are present).
 #
 # What each target installs and builds (docs/building.md has the measured times):
-#   make deps        installs every package (install-deps.sh test): what test/CI need
+#   make deps        installs every package (install-deps.sh test): what test/CI need;
+#                    make deps DEPS=demo: only what make demo needs
 #   make demo        installs the demo profile (no Chromium, Slurm, ROS, clang), builds
 #                    orfield_runtime (the CLI, liborfield, liborfield_learn, the bundled
 #                    plugins, the models), runs scripts/demo.sh; no tests, no benchmarks
