@@ -24,7 +24,9 @@ endfunction()
 
 # The linker: gold (binutils, always installed) by default; it links liborfield and the test
 # programs several times faster than the default BFD ld (docs/building.md). ORFIELD_LINKER=bfd
-# keeps the default, =lld uses LLVM's (package lld). Code generation does not depend on it.
+# keeps the default, =lld uses LLVM's (package lld). Code generation does not depend on it. The
+# asan and fuzz presets keep bfd: gold warns on every libFuzzer/ASan link of clang's runtime
+# ("Cannot export local symbol __asan_check_..."), and the sanitizer runtimes are tested with bfd.
 set(ORFIELD_LINKER "gold" CACHE STRING "Linker for every orfield target: gold, lld or bfd")
 set_property(CACHE ORFIELD_LINKER PROPERTY STRINGS gold lld bfd)
 if(NOT ORFIELD_LINKER STREQUAL "bfd")
