@@ -79,16 +79,17 @@ core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<f
 namespace {
 
 // The observation with its initial field and distance map rebuilt from the route window with
-// the card's curve (ModelCard::curve); an empty route window gives zero fields, as the observer's.
+// the card's curve (ModelCard::curve). Where no curve fits the window (fewer than 2 distinct
+// points) the observation's own fields stay.
 core::Observation withCardCurve(const core::Observation& obs, const ModelCard& card) {
   core::Observation out = obs;
   observe::CurveParams params;
   params.kind = *observe::parseCurveKind(card.curve);  // checked when the card was read
+  auto curve = observe::fitCurve(obs.route_window, params);
+  if (!curve) return out;
   core::OrField field(obs.geometry);
   core::Grid<float> distance(obs.geometry, 0.f);
-  if (auto curve = observe::fitCurve(obs.route_window, params)) {
-    observe::initialFieldFromCurve(*curve, obs.geometry, {}, &field, &distance);
-  }
+  observe::initialFieldFromCurve(*curve, obs.geometry, {}, &field, &distance);
   out.initial_field = std::move(field);
   out.distance_map = std::move(distance);
   return out;
