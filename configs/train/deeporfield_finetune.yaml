@@ -1,11 +1,11 @@
-# The third step of the shipped DeepOrField model (models/deeporfield.pt; docs/deep-field.md,
-# "Recipe v2"): the 14000-iteration model of deeporfield.yaml + deeporfield_long.yaml, fine-tuned
-# with the fixes of 2026-12-22:
+# Recipe v2, variant A (docs/deep-field.md, experiment log; not shipped): the shipped
+# 14000-iteration model of deeporfield.yaml + deeporfield_long.yaml, fine-tuned with:
 #   * eight more training towns, four of them dense (configs/sim/demo_town.yaml style: short
 #     blocks, diagonal roads, roundabouts, acute junctions), none an evaluation or model-selection
 #     town (tests TrainConfig.*Town*);
 #   * 256 validation samples (was 32) and the weights of the lowest validation loss (keep_best).
-# scripts/train-deeporfield.sh runs the three steps from scratch.
+# `scripts/train-deeporfield.sh OUT --finetune configs/train/deeporfield_finetune.yaml` runs it
+# on top of a from-scratch reproduction of the shipped model.
 #   orfield train configs/train/deeporfield_finetune.yaml --out runs/train_deeporfield_finetune
 name: deeporfield
 description: CPU-lean DeepOrField, inputs bev + initial + distance.
