@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <mutex>
+#include <optional>
 
 #include "model_input.hpp"
 #include "networks.hpp"
@@ -79,14 +80,16 @@ core::Expected<std::vector<float>> FieldModel::predictOffset(const std::vector<f
 namespace {
 
 // The observation with its initial field and distance map rebuilt from the route window with
-// the card's curve (ModelCard::curve). Where no curve fits the window (fewer than 2 distinct
-// points) the observation's own fields stay.
-core::Observation withCardCurve(const core::Observation& obs, const ModelCard& card) {
-  core::Observation out = obs;
+// the card's curve (ModelCard::curve); nullopt where the card names none (the observation's own
+// fields are the input) or no curve fits the window (fewer than 2 distinct points).
+std::optional<core::Observation> withCardCurve(const core::Observation& obs,
+                                               const ModelCard& card) {
+  if (card.curve.empty()) return std::nullopt;
   observe::CurveParams params;
   params.kind = *observe::parseCurveKind(card.curve);  // checked when the card was read
   auto curve = observe::fitCurve(obs.route_window, params);
-  if (!curve) return out;
+  if (!curve) return std::nullopt;
+  core::Observation out = obs;
   core::OrField field(obs.geometry);
   core::Grid<float> distance(obs.geometry, 0.f);
   observe::initialFieldFromCurve(*curve, obs.geometry, {}, &field, &distance);
@@ -99,10 +102,8 @@ core::Observation withCardCurve(const core::Observation& obs, const ModelCard& c
 
 core::Expected<std::vector<float>> FieldModel::inputOf(const core::Observation& obs) const {
   ORFIELD_RETURN_IF_ERROR(impl_->card.checkGrid(obs.geometry));
-  if (!impl_->card.curve.empty()) {
-    return stackChannels(withCardCurve(obs, impl_->card), impl_->card.network.channelIndices());
-  }
-  return stackChannels(obs, impl_->card.network.channelIndices());
+  const std::optional<core::Observation> rebuilt = withCardCurve(obs, impl_->card);
+  return stackChannels(rebuilt ? *rebuilt : obs, impl_->card.network.channelIndices());
 }
 
 core::Expected<core::OrField> FieldModel::predictField(const core::Observation& obs,
@@ -111,21 +112,14 @@ core::Expected<core::OrField> FieldModel::predictField(const core::Observation& 
     return core::failedPrecondition(
         "the learned field rotates the initial field; the observation has none");
   }
-  if (!impl_->card.curve.empty()) {
-    const core::Observation rebuilt = withCardCurve(obs, impl_->card);
-    return predictOn(rebuilt, threads);
-  }
-  return predictOn(obs, threads);
-}
-
-core::Expected<core::OrField> FieldModel::predictOn(const core::Observation& obs,
-                                                    int threads) const {
-  ORFIELD_RETURN_IF_ERROR(impl_->card.checkGrid(obs.geometry));
-  auto input = stackChannels(obs, impl_->card.network.channelIndices());
+  const std::optional<core::Observation> rebuilt = withCardCurve(obs, impl_->card);
+  const core::Observation& in = rebuilt ? *rebuilt : obs;
+  ORFIELD_RETURN_IF_ERROR(impl_->card.checkGrid(in.geometry));
+  auto input = stackChannels(in, impl_->card.network.channelIndices());
   if (!input) return input.status();
   auto delta = predictOffset(*input, threads);
   if (!delta) return delta.status();
-  return applyOffset(*obs.initial_field, *delta);
+  return applyOffset(*in.initial_field, *delta);
 }
 
 core::OrField applyOffset(const core::OrField& initial, const std::vector<float>& delta) {

@@ -111,19 +111,6 @@ Status saveWeights(torch::nn::Module& model, const std::filesystem::path& file) 
   return Status::ok();
 }
 
-// The weights of a finished run (model.pt) into `model`: the warm start of optimiser.init_from.
-Status loadWeights(const std::filesystem::path& file, torch::nn::Module& model) {
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(file.string());
-    model.load(archive);
-  } catch (const std::exception& e) {
-    return core::parseError("optimiser.init_from: cannot load " + file.string() + " (" +
-                            net::firstLine(e.what()) + "); it must be a model.pt of this network");
-  }
-  return Status::ok();
-}
-
 Status loadCheckpoint(const std::filesystem::path& file, torch::nn::Module& model,
                       torch::optim::AdamW& opt, long* it, long* samples, double* wall_s) {
   try {
@@ -269,7 +256,9 @@ class Run {
       ORFIELD_RETURN_IF_ERROR(writeLog(f_.log, log_));
       say("resumed at iteration " + std::to_string(it_) + " of " + std::to_string(c_.iterations));
     } else if (!c_.init_from.empty()) {
-      ORFIELD_RETURN_IF_ERROR(loadWeights(c_.init_from, *model_.module));
+      ORFIELD_RETURN_IF_ERROR(
+          net::loadCheckedWeights(c_.init_from, *model_.module, c_.network.architecture)
+              .withContext("optimiser.init_from"));
       say("initialised from " + c_.init_from.string());
     }
     return Status::ok();

@@ -97,6 +97,8 @@ core::Expected<DatasetConfig> DatasetConfig::fromFile(const std::filesystem::pat
   auto labels = labelParamsFromYaml((*root)["labels"], file.string());
   if (!labels) return labels.status();
   c.labels = *labels;
+  c.labels.curve = c.observation.curve;  // the sample's initial field as inference builds it
+  c.labels.initial = c.observation.initial;
   return c;
 }
 

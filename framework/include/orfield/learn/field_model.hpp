@@ -42,7 +42,6 @@ class ORFIELD_API FieldModel {
 
  private:
   explicit FieldModel(std::unique_ptr<Impl> impl);
-  core::Expected<core::OrField> predictOn(const core::Observation& obs, int threads) const;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -53,10 +53,9 @@ struct ORFIELD_API TrainConfig {
   // Sections: name, seed, network, data (towns, validation, validation_samples, pool_frames,
   // uses_per_frame, workers, full_scans, town_cache), observation, labels, trajectory
   // (mirror_probability, route_shift_m, route_rotate_deg, min_future_m), optimiser
-  // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip,
-  // init_from), run (threads,
-  // log_every, validate_every, checkpoint_every, keep_best). Paths resolve against the file's
-  // folder.
+  // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip, init_from), run
+  // (threads, log_every, validate_every, checkpoint_every, keep_best). Paths resolve against the
+  // file's folder.
   static core::Expected<TrainConfig> fromFile(const std::filesystem::path& file);
 };
 
