@@ -124,16 +124,26 @@ void BM_TrainingSample(benchmark::State& state) {
   for (std::size_t k = 0; k < blind.size(); ++k) {
     blind.data()[k] = (bev.data()[k][2] == 0.f && !free->data()[k]) ? 1 : 0;
   }
+  observe::TrainingLabelParams labels;
+  if (state.range(0) == 1) labels.field = observe::LabelField::kRouteTangent;
   std::mt19937_64 rng(1);
   std::size_t routes = 0, n = 0;
   for (auto _ : state) {
-    auto s = observe::makeTrainingSample(bev, *free, blind, {}, &rng);
+    auto s = observe::makeTrainingSample(bev, *free, blind, labels, &rng);
     routes += s->has_route;
     ++n;
   }
   state.counters["with_route"] = n ? static_cast<double>(routes) / static_cast<double>(n) : 0.0;
 }
-BENCHMARK(BM_TrainingSample)->Name("makeTrainingSample/400x400")->Unit(benchmark::kMillisecond);
+// Arg 0: the paper's gradient labels; 1: labels.field route_tangent (recipe v2).
+BENCHMARK(BM_TrainingSample)
+    ->Name("makeTrainingSample/400x400/gradient")
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainingSample)
+    ->Name("makeTrainingSample/400x400/route_tangent")
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 BENCHMARK_MAIN();

@@ -29,8 +29,9 @@ DEMO_PACKAGES=(
   nlohmann-json3-dev
   # geodesy and OSM
   libgeographiclib-dev libosmium2-dev libprotozero-dev libexpat1-dev zlib1g-dev libbz2-dev
-  # ray casting and learning
-  libembree-dev libtorch-dev libjemalloc-dev
+  # ray casting and learning; OpenBLAS (serial) becomes the system BLAS that LibTorch calls, in
+  # place of ATLAS: 1.3x faster training and inference here (docs/deep-field.md, Speed)
+  libembree-dev libtorch-dev libjemalloc-dev libopenblas0-serial
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

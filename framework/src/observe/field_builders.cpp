@@ -159,6 +159,22 @@ void sobelColumns(const float* hs, const float* hd, int rows, int cols, int r, f
   }
 }
 
+// The 5 x 5 Sobel of a unit-slope ramp is 128 (derivative gain 8 times smoothing gain 16).
+constexpr float kSobelGain = 128.f;
+
+// Gr. on one non-free cell (r, c): against the growth of S_out (gradient `go`), i.e. back in,
+// supervised; where that gradient vanishes, unsupervised towards the nearest free cell.
+void outsideCell(const Eigen::Vector2f& go, std::int32_t nearest_free, int r, int c, int cols,
+                 float eps, Eigen::Vector2f* f, std::uint8_t* sup) {
+  if (go.norm() > eps) {
+    *f = cellToBody(-go.x(), -go.y());
+    *sup = 1;
+  } else if (nearest_free >= 0) {
+    *f = cellToBody(static_cast<float>(nearest_free / cols - r),
+                    static_cast<float>(nearest_free % cols - c));
+  }
+}
+
 }  // namespace
 
 std::optional<core::CellIndex> nearestFreeCell(const core::Grid<std::uint8_t>& free,
@@ -215,8 +231,6 @@ GradientField gradientField(const core::Grid<std::uint8_t>& free,
       s_in.data()[k] = free.data()[k] ? 1e4f : 0.f;
     if (free.data()[k] || !std::isfinite(s_out.data()[k])) s_out.data()[k] = 0.f;
   }
-  // The 5 x 5 Sobel of a unit-slope ramp is 128 (derivative gain 8 times smoothing gain 16).
-  constexpr float kSobelGain = 128.f;
   const float eps = options.ridge_epsilon * kSobelGain;
   const int rows = g.rows, cols = g.cols;
   auto* f = out.field.vectors().data();
@@ -253,15 +267,37 @@ GradientField gradientField(const core::Grid<std::uint8_t>& free,
         f[k] = t;
         sup[k] = (reached && !source) ? 1 : 0;
       } else {
-        const Eigen::Vector2f go(gr_out[c], gc_out[c]);
-        if (go.norm() > eps) {
-          f[k] = cellToBody(-go.x(), -go.y());  // against the growth of S_out: back in
-          sup[k] = 1;
-        } else if (nearest_free[k] >= 0) {
-          const std::int32_t m = nearest_free[k];
-          f[k] = cellToBody(static_cast<float>(m / cols - r), static_cast<float>(m % cols - c));
-        }
+        outsideCell({gr_out[c], gc_out[c]}, nearest_free[k], r, c, cols, eps, &f[k], &sup[k]);
       }
+    }
+  }
+  return out;
+}
+
+GradientField backInsideGradient(const core::Grid<std::uint8_t>& free, float ridge_epsilon) {
+  const core::GridGeometry& g = free.geometry();
+  GradientField out{core::OrField(g), core::Grid<std::uint8_t>(g, 0), {}};
+  Scratch& sc = scratch();
+  invertInto(free, &sc.outside);
+  core::Grid<float> s_out = maskDistance(sc.outside, &sc.nearest);
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    if (free.data()[k] || !std::isfinite(s_out.data()[k])) s_out.data()[k] = 0.f;
+  }
+  const int rows = g.rows, cols = g.cols;
+  sc.hs_out.resize(free.size());
+  sc.hd_out.resize(free.size());
+  sc.row.resize(2 * static_cast<std::size_t>(cols));
+  sobelRows(s_out.data(), rows, cols, sc.hs_out.data(), sc.hd_out.data());
+  float* gr_out = sc.row.data();
+  float* gc_out = gr_out + cols;
+  const float eps = ridge_epsilon * kSobelGain;
+  for (int r = 0; r < rows; ++r) {
+    sobelColumns(sc.hs_out.data(), sc.hd_out.data(), rows, cols, r, gr_out, gc_out);
+    for (int c = 0; c < cols; ++c) {
+      const std::size_t k = static_cast<std::size_t>(r) * cols + c;
+      if (free.data()[k]) continue;
+      outsideCell({gr_out[c], gc_out[c]}, sc.nearest.data()[k], r, c, cols, eps,
+                  &out.field.vectors().data()[k], &out.supervised.data()[k]);
     }
   }
   return out;

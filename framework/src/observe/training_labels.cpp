@@ -113,38 +113,23 @@ void warpSources(const core::GridGeometry& g, const Warp& w, std::vector<std::in
   }
 }
 
-// kRouteTangent: inside free space, every cell the Dijkstra reached takes the direction of the
-// nearest segment of the clean route (driving order, RDP-simplified); the rest stays the
-// gradient field's (outside: pointing back in).
-void useRouteTangent(const core::Grid<std::uint8_t>& free,
-                     const std::vector<core::CellIndex>& route_cells, double rdp_m,
-                     GradientField* label) {
-  const core::GridGeometry& g = free.geometry();
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(route_cells.size());
-  for (const core::CellIndex& c : route_cells) points.push_back(g.centreOf(c));
-  core::Path simplified;
-  for (std::size_t i : rdpIndices(points, rdp_m)) simplified.points.push_back(points[i]);
-  const core::OrField tangent = nearestSegmentField(simplified, g);
-  const Eigen::Vector2f* t = tangent.vectors().data();
-  Eigen::Vector2f* f = label->field.vectors().data();
-  std::uint8_t* sup = label->supervised.data();
-  const float* cost = label->dijkstra.cost.data();
-  const std::int8_t* parent = label->dijkstra.parent.data();
-  for (std::size_t k = 0; k < free.size(); ++k) {
-    if (!free.data()[k]) continue;
-    const bool reached = cost[k] < 1e30f, source = reached && parent[k] < 0;
-    f[k] = t[k];
-    sup[k] = (reached && !source && t[k].norm() > 0.5f) ? 1 : 0;
-  }
+// The cell of `cells` nearest their centroid (a frontier cluster's representative).
+core::CellIndex nearestToCentroid(const std::vector<core::CellIndex>& cells) {
+  Eigen::Vector2d m = Eigen::Vector2d::Zero();
+  for (const auto& c : cells) m += Eigen::Vector2d(c.row, c.col);
+  m /= static_cast<double>(cells.size());
+  return *std::min_element(cells.begin(), cells.end(), [&](auto a, auto b) {
+    return (Eigen::Vector2d(a.row, a.col) - m).squaredNorm() <
+           (Eigen::Vector2d(b.row, b.col) - m).squaredNorm();
+  });
 }
 
-// kRouteTangent: the route between the same frontiers along the middle of the road, as an OSM
-// way runs: Dijkstra whose steps cost up to 1 + kEdgePenalty near an edge, falling to 1 at
-// kCentreM from it, so the path neither cuts corners nor drifts diagonally across the road.
-std::vector<core::CellIndex> centreRoute(const core::Grid<std::uint8_t>& free,
-                                         const core::Grid<float>& free_distance,
-                                         core::CellIndex target, core::CellIndex start) {
+// kRouteTangent: the search the clean route is traced in, from `target` along the middle of
+// the road, as an OSM way runs: Dijkstra whose steps cost up to 1 + kEdgePenalty near an edge,
+// falling to 1 at kCentreM from it, so the path neither cuts corners nor drifts diagonally
+// across the road.
+DijkstraResult centreSearch(const core::Grid<std::uint8_t>& free,
+                            const core::Grid<float>& free_distance, core::CellIndex target) {
   constexpr double kCentreM = 3.0, kEdgePenalty = 8.0;
   const core::GridGeometry& g = free.geometry();
   core::Grid<float> cost(g, 1.f);
@@ -154,8 +139,73 @@ std::vector<core::CellIndex> centreRoute(const core::Grid<std::uint8_t>& free,
     const double x = std::max(0.0, 1.0 - d / centre_cells);
     cost.data()[k] = static_cast<float>(1.0 + kEdgePenalty * x * x);
   }
-  const DijkstraResult d = gridDijkstra(free, {target}, &cost);
-  return traceToSource(d, start);
+  return gridDijkstra(free, {target}, &cost);
+}
+
+// Length of an 8-connected cell path in cells (1 per straight step, sqrt 2 per diagonal one).
+double pathCells(const std::vector<core::CellIndex>& path) {
+  double n = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const bool diagonal = path[i].row != path[i - 1].row && path[i].col != path[i - 1].col;
+    n += diagonal ? M_SQRT2 : 1.0;
+  }
+  return n;
+}
+
+// The clean route, start to target: from the first frontier of `order` after the target
+// (order[0]) whose path is longer than min_route_m. Gradient labels: the shortest 8-connected
+// path; kRouteTangent: the centre route, whose search tree is kept in *tree for the label. Empty
+// when no frontier qualifies.
+std::vector<core::CellIndex> pickRoute(const core::Grid<std::uint8_t>& free,
+                                       const core::Grid<float>& free_distance,
+                                       const std::vector<core::CellIndex>& centres,
+                                       const std::vector<int>& order, const TrainingLabelParams& p,
+                                       DijkstraResult* tree) {
+  const double res = free.geometry().resolution_m;
+  const core::CellIndex target = centres[order[0]];
+  if (p.field == LabelField::kRouteTangent) {
+    *tree = centreSearch(free, free_distance, target);
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      const core::CellIndex start = centres[order[i]];
+      if (!tree->reached(start)) continue;
+      std::vector<core::CellIndex> path = traceToSource(*tree, start);
+      if (pathCells(path) * res > p.min_route_m) return path;
+    }
+    return {};
+  }
+  const DijkstraResult d = gridDijkstra(free, {target});
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const core::CellIndex start = centres[order[i]];
+    if (d.reached(start) && d.cost.at(start) * res > p.min_route_m) return traceToSource(d, start);
+  }
+  return {};
+}
+
+// kRouteTangent label: inside free space every cell `tree` reached, except the target frontier's
+// cells, takes the direction of the nearest segment of the clean route (driving order,
+// RDP-simplified); outside, gradientField()'s field back in (backInsideGradient).
+GradientField routeTangentLabel(const core::Grid<std::uint8_t>& free, const DijkstraResult& tree,
+                                const std::vector<core::CellIndex>& target_cells,
+                                const std::vector<core::CellIndex>& route_cells, double rdp_m) {
+  const core::GridGeometry& g = free.geometry();
+  GradientField label = backInsideGradient(free);
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(route_cells.size());
+  for (const core::CellIndex& c : route_cells) points.push_back(g.centreOf(c));
+  core::Path simplified;
+  for (std::size_t i : rdpIndices(points, rdp_m)) simplified.points.push_back(points[i]);
+  const core::OrField tangent = nearestSegmentField(simplified, g);
+  const Eigen::Vector2f* t = tangent.vectors().data();
+  Eigen::Vector2f* f = label.field.vectors().data();
+  std::uint8_t* sup = label.supervised.data();
+  const float* cost = tree.cost.data();
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    if (!free.data()[k]) continue;
+    f[k] = t[k];
+    sup[k] = (cost[k] < 1e30f && t[k].norm() > 0.5f) ? 1 : 0;
+  }
+  for (const core::CellIndex& c : target_cells) label.supervised.at(c) = 0;
+  return label;
 }
 
 // Per-thread buffers kept between calls.
@@ -198,32 +248,15 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
       if (clusters.at(r, c) > 0) cells[clusters.at(r, c)].push_back({r, c});
     }
   }
-  auto centreCell = [&](int id) {  // the cluster cell nearest the cluster's centroid
-    Eigen::Vector2d m = Eigen::Vector2d::Zero();
-    for (const auto& c : cells[id]) m += Eigen::Vector2d(c.row, c.col);
-    m /= static_cast<double>(cells[id].size());
-    return *std::min_element(cells[id].begin(), cells[id].end(), [&](auto a, auto b) {
-      return (Eigen::Vector2d(a.row, a.col) - m).squaredNorm() <
-             (Eigen::Vector2d(b.row, b.col) - m).squaredNorm();
-    });
-  };
+  std::vector<core::CellIndex> centres(n_frontiers + 1);  // the cell nearest each centroid
+  for (int id = 1; id <= n_frontiers; ++id) centres[id] = nearestToCentroid(cells[id]);
   std::vector<int> order(n_frontiers);
   std::iota(order.begin(), order.end(), 1);
   std::shuffle(order.begin(), order.end(), *rng);
   std::vector<core::CellIndex> route_cells;
-  int target = 0;
-  if (n_frontiers >= 2) {
-    target = order[0];
-    const DijkstraResult d = gridDijkstra(free, {centreCell(target)});
-    for (std::size_t i = 1; i < order.size() && route_cells.empty(); ++i) {
-      const core::CellIndex start = centreCell(order[i]);
-      if (d.reached(start) && d.cost.at(start) * g.resolution_m > p.min_route_m) {
-        route_cells = p.field == LabelField::kRouteTangent
-                          ? centreRoute(free, free_distance, centreCell(target), start)
-                          : traceToSource(d, start);
-      }
-    }
-  }
+  DijkstraResult tree;  // kRouteTangent: the search the route was traced in
+  const int target = n_frontiers >= 2 ? order[0] : 0;
+  if (n_frontiers >= 2) route_cells = pickRoute(free, free_distance, centres, order, p, &tree);
   // Noise (the whole route shifted and turned) and the augmentation draw.
   Warp warp;
   bool dropout = false;
@@ -247,10 +280,10 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
     // Label field towards the target frontier, its mask, then warped like everything else.
     GradientFieldOptions label_options;
     label_options.free_distance = &free_distance;
-    GradientField label = gradientField(free, cells[target], label_options);
-    if (p.field == LabelField::kRouteTangent) {
-      useRouteTangent(free, route_cells, p.route_rdp_m, &label);
-    }
+    const GradientField label =
+        p.field == LabelField::kRouteTangent
+            ? routeTangentLabel(free, tree, cells[target], route_cells, p.route_rdp_m)
+            : gradientField(free, cells[target], label_options);
     const Eigen::Matrix2f lin = [&] {
       Eigen::Matrix2f f = Eigen::Matrix2f::Identity();
       if (warp.flip) f(1, 1) = -1.f;

@@ -180,6 +180,35 @@ TEST(FieldHotPaths, GradientFieldEqualsItsStepByStepDefinition) {
   }
 }
 
+TEST(FieldHotPaths, BackInsideGradientIsTheOutsideHalfOfTheGradientField) {
+  for (unsigned seed : {4u, 5u}) {
+    const GridGeometry g = GridGeometry::centred(0.16, 66, 58 + 5 * seed);
+    const Grid<std::uint8_t> free = blobs(g, seed);
+    std::vector<CellIndex> targets;
+    for (std::size_t k = 0; k < free.size() && targets.empty(); ++k) {
+      if (free.data()[k])
+        targets.push_back({static_cast<int>(k) / g.cols, static_cast<int>(k) % g.cols});
+    }
+    const GradientField full = gradientField(free, targets);
+    const GradientField out = backInsideGradient(free);
+    std::size_t outside = 0, supervised = 0;
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      if (free.data()[k]) {
+        EXPECT_EQ(out.field.vectors().data()[k], Eigen::Vector2f::Zero()) << k;
+        EXPECT_EQ(out.supervised.data()[k], 0) << k;
+        continue;
+      }
+      ++outside;
+      supervised += out.supervised.data()[k];
+      EXPECT_EQ(out.field.vectors().data()[k], full.field.vectors().data()[k]) << seed << " " << k;
+      EXPECT_EQ(out.supervised.data()[k], full.supervised.data()[k]) << seed << " " << k;
+    }
+    EXPECT_GT(outside, 0u);
+    EXPECT_GT(supervised, outside / 4) << "most outside cells have a gradient";
+    EXPECT_TRUE(out.dijkstra.cost.empty());
+  }
+}
+
 TEST(FieldHotPaths, Sobel5IsTheSeparable5x5Kernel) {
   const GridGeometry g = GridGeometry::centred(1.0, 9, 13);
   Grid<float> v(g, 0.f);
@@ -205,6 +234,42 @@ TEST(FieldHotPaths, Sobel5IsTheSeparable5x5Kernel) {
   }
 }
 
+// Reference: std::priority_queue of (cost, cell), ties popped by cell index; each step into a
+// cell costs its length times w (1 without w).
+DijkstraResult textbookDijkstra(const Grid<std::uint8_t>& free,
+                                const std::vector<CellIndex>& sources, const Grid<float>* w) {
+  const GridGeometry& g = free.geometry();
+  DijkstraResult out{Grid<float>(g, std::numeric_limits<float>::infinity()),
+                     Grid<std::int8_t>(g, -1)};
+  using Item = std::pair<float, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  for (const auto& s : sources) {
+    const auto k = static_cast<std::int32_t>(g.linearIndex(s));
+    if (out.cost.data()[k] == 0.f) continue;
+    out.cost.data()[k] = 0.f;
+    open.push({0.f, k});
+  }
+  while (!open.empty()) {
+    const auto [d, k] = open.top();
+    open.pop();
+    if (d > out.cost.data()[k]) continue;
+    for (int n = 0; n < 8; ++n) {
+      const int nr = k / g.cols + DijkstraResult::kNeighbours[n][0];
+      const int nc = k % g.cols + DijkstraResult::kNeighbours[n][1];
+      if (nr < 0 || nr >= g.rows || nc < 0 || nc >= g.cols || !free.at(nr, nc)) continue;
+      const std::int32_t nk = nr * g.cols + nc;
+      const float step = (n & 1) ? 1.41421356f : 1.f;
+      const float nd = d + (w != nullptr ? step * w->data()[nk] : step);
+      if (nd < out.cost.data()[nk]) {
+        out.cost.data()[nk] = nd;
+        out.parent.data()[nk] = static_cast<std::int8_t>((n + 4) & 7);
+        open.push({nd, nk});
+      }
+    }
+  }
+  return out;
+}
+
 TEST(FieldHotPaths, DijkstraMatchesATextbookPriorityQueue) {
   const GridGeometry g = GridGeometry::centred(0.16, 57, 66);
   const Grid<std::uint8_t> free = blobs(g, 9);
@@ -214,36 +279,30 @@ TEST(FieldHotPaths, DijkstraMatchesATextbookPriorityQueue) {
       sources.push_back({static_cast<int>(k) / g.cols, static_cast<int>(k) % g.cols});
   }
   const DijkstraResult got = gridDijkstra(free, sources);
-  // Reference: std::priority_queue of (cost, cell), ties popped by cell index.
-  Grid<float> cost(g, std::numeric_limits<float>::infinity());
-  Grid<std::int8_t> parent(g, -1);
-  using Item = std::pair<float, std::int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  for (const auto& s : sources) {
-    const auto k = static_cast<std::int32_t>(g.linearIndex(s));
-    if (cost.data()[k] == 0.f) continue;
-    cost.data()[k] = 0.f;
-    open.push({0.f, k});
+  const DijkstraResult want = textbookDijkstra(free, sources, nullptr);
+  EXPECT_EQ(got.cost.values(), want.cost.values());
+  EXPECT_EQ(got.parent.values(), want.parent.values());
+}
+
+TEST(FieldHotPaths, WeightedDijkstraMatchesATextbookPriorityQueue) {
+  const GridGeometry g = GridGeometry::centred(0.16, 61, 52);
+  const Grid<std::uint8_t> free = blobs(g, 12);
+  Grid<float> w(g, 1.f);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> u(1.f, 9.f);
+  for (auto& x : w.values()) x = u(rng);
+  std::vector<CellIndex> sources;
+  for (std::size_t k = 0; k < free.size() && sources.size() < 2; k += 417) {
+    if (free.data()[k])
+      sources.push_back({static_cast<int>(k) / g.cols, static_cast<int>(k) % g.cols});
   }
-  while (!open.empty()) {
-    const auto [d, k] = open.top();
-    open.pop();
-    if (d > cost.data()[k]) continue;
-    for (int n = 0; n < 8; ++n) {
-      const int nr = k / g.cols + DijkstraResult::kNeighbours[n][0];
-      const int nc = k % g.cols + DijkstraResult::kNeighbours[n][1];
-      if (nr < 0 || nr >= g.rows || nc < 0 || nc >= g.cols || !free.at(nr, nc)) continue;
-      const std::int32_t nk = nr * g.cols + nc;
-      const float nd = d + ((n & 1) ? 1.41421356f : 1.f);
-      if (nd < cost.data()[nk]) {
-        cost.data()[nk] = nd;
-        parent.data()[nk] = static_cast<std::int8_t>((n + 4) & 7);
-        open.push({nd, nk});
-      }
-    }
-  }
-  EXPECT_EQ(got.cost.values(), cost.values());
-  EXPECT_EQ(got.parent.values(), parent.values());
+  const DijkstraResult got = gridDijkstra(free, sources, &w);
+  const DijkstraResult want = textbookDijkstra(free, sources, &w);
+  EXPECT_EQ(got.cost.values(), want.cost.values());
+  EXPECT_EQ(got.parent.values(), want.parent.values());
+  std::size_t reached = 0;
+  for (float c : got.cost.values()) reached += c < 1e30f;
+  EXPECT_GT(reached, 100u);
 }
 
 TEST(FieldHotPaths, MaskDistanceReusesTheNearestGridAndGivesTheSameResult) {

@@ -52,6 +52,12 @@ ORFIELD_API GradientField gradientField(const core::Grid<std::uint8_t>& free,
                                         const std::vector<core::CellIndex>& targets,
                                         const GradientFieldOptions& options = {});
 
+// The outside half of gradientField() alone (no Dijkstra, nothing computed inside): the same
+// field and supervision on every non-free cell; free cells are 0 and unsupervised, and
+// `dijkstra` is empty. The route-tangent training labels use it (observe/training_labels.hpp).
+ORFIELD_API GradientField backInsideGradient(const core::Grid<std::uint8_t>& free,
+                                             float ridge_epsilon = 1e-3f);
+
 // The planners' uniform filter: mean over a size x size window (edge cells average the part
 // inside the grid), not renormalised. size must be odd; 1 leaves the field as it is.
 ORFIELD_API void uniformFilter(core::OrField* field, int size);

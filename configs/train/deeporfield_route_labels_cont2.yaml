@@ -1,0 +1,54 @@
+# Recipe v2, variant C continued again (docs/deep-field.md, experiment log): the 5500-iteration
+# model of deeporfield_route_labels_cont.yaml (models/checkpoints/route_labels_5500.pt) trained
+# 6000 more iterations, to see whether recipe C keeps gaining with budget.
+#   orfield train configs/train/deeporfield_route_labels_cont2.yaml --out runs/train_route_labels_cont2
+name: deeporfield
+description: CPU-lean DeepOrField, inputs bev + initial + distance.
+seed: 7
+network:
+  architecture: salsanext_lean      # base_channels 16, downsample 8, depth 1, context_blocks 2
+  inputs: full                      # bev, initial, distance
+data:
+  towns:
+    - {config: ../sim/european.yaml, seed: 101, frames: 400}
+    - {config: ../sim/european.yaml, seed: 102, frames: 400}
+    - {config: ../sim/european.yaml, seed: 103, frames: 400, lidar: livox_mid360}
+    - {config: ../sim/european.yaml, seed: 104, frames: 400}
+    - {config: ../sim/suburban.yaml, seed: 105, frames: 400}
+    - {config: ../sim/suburban.yaml, seed: 106, frames: 400}
+    - {config: ../sim/suburban.yaml, seed: 107, frames: 400, lidar: livox_mid360}
+    - {config: ../sim/suburban.yaml, seed: 108, frames: 400}
+    - {config: ../sim/demo_town.yaml, seed: 111, frames: 300}
+    - {config: ../sim/demo_town.yaml, seed: 112, frames: 300}
+    - {config: ../sim/demo_town.yaml, seed: 113, frames: 300, lidar: livox_mid360}
+    - {config: ../sim/demo_town.yaml, seed: 114, frames: 300}
+    - {config: ../sim/european.yaml, seed: 121, frames: 300}
+    - {config: ../sim/european.yaml, seed: 122, frames: 300}
+    - {config: ../sim/suburban.yaml, seed: 123, frames: 300}
+    - {config: ../sim/suburban_kitti.yaml, seed: 124, frames: 300}
+  validation: {config: ../sim/suburban.yaml, seed: 201, frames: 200}
+  validation_samples: 256
+  pool_frames: 160
+  uses_per_frame: 8
+  workers: 1
+  full_scans: 6
+  town_cache: ../../runs/train_towns   # recorded once, shared by every training config
+labels:
+  shift_m: 16.0
+  field: route_tangent      # the clean route's direction inside free space (not the Gr. field)
+  p_augment: 0.5
+optimiser:
+  init_from: ../../models/checkpoints/route_labels_5500.pt   # variant C after 5500 iterations
+  iterations: 6000
+  batch_size: 8
+  lr: 2.0e-4
+  head_lr: 2.0e-5
+  weight_decay: 1.0e-4
+  poly_power: 0.9
+  grad_clip: 1.0
+run:
+  threads: 1
+  log_every: 20
+  validate_every: 250
+  checkpoint_every: 100
+  keep_best: true
