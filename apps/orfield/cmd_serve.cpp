@@ -25,7 +25,7 @@ struct ServeArgs {
   std::string file, out, method;
   double deadline_ms = 100.0;
   long long max_cycles = -1;
-  int max_errors = 10;
+  int max_errors = pipeline::FrameStream::kMaxConsecutiveFailures;  // the runners' one limit
 };
 
 void addOptions(CLI::App* cmd, ServeArgs* args) {

@@ -10,6 +10,7 @@
 #include "orfield/observe/scan_history.hpp"
 #include "orfield/pipeline/frame_stages.hpp"
 #include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/method_step.hpp"
 #include "orfield/pipeline/progress.hpp"
 #include "orfield/pipeline/result_sink.hpp"
 #include "orfield/pipeline/row_evaluation.hpp"
@@ -98,9 +99,10 @@ class FrameEvaluator {
     frame.sequence = failure.sequence;
     frame.index = failure.index;
     std::vector<ResultRecord> rows = blankRows(frame, core::Pose2{});
+    const MethodOutcome failed = failedBeforeMethod(StepStatus::kReadFailed, failure.status);
     for (ResultRecord& r : rows) {
-      r.status = "read_failed";
-      r.message = failure.status.toString();
+      r.status = failed.rowStatus();
+      r.message = failed.error.toString();
       r.category = "unknown";
     }
     return rows;
@@ -120,9 +122,11 @@ class FrameEvaluator {
     auto observation = observer.observe(frame);
     const double observe_ms = msSince(t_obs);
     if (!observation) {
+      const MethodOutcome failed =
+          failedBeforeMethod(StepStatus::kObserveFailed, observation.status());
       for (ResultRecord& r : rows) {
-        r.status = "observe_failed";
-        r.message = observation.status().toString();
+        r.status = failed.rowStatus();
+        r.message = failed.error.toString();
         r.category = "unknown";
       }
       logger_.warn("frame {}: {}", frame->index, observation.status().toString());
@@ -173,36 +177,35 @@ class FrameEvaluator {
     }
   }
 
+  // The pair's method step, its row: status (rowStatus), message, path, metrics and pictures.
+  // Rows with a plan (ok, empty_path) keep the planner's note and are scored as they come.
   void evaluatePair(const core::Frame& frame, const core::Observation& obs,
                     const FrameFields& fields, const core::Path& truth, bool draw,
                     ResultRecord* row) {
-    const FieldResult* fr = fieldOf(fields, row->field);
-    if (fr) row->times.field_ms = fr->ms;
-    if (fr && !fr->status.isOk()) {
-      row->status = "field_failed";
-      row->message = fr->status.toString();
+    const MethodStep step{row->field, row->planner, setup_.settings.time_budget_ms,
+                          experiment_.seed + static_cast<std::uint64_t>(frame.index),
+                          states_.of(row->field, row->planner)};
+    MethodOutcome outcome = runMethod(setup_.plugins, step, obs, fields);
+    row->times.field_ms = outcome.field_ms;
+    row->times.plan_ms = outcome.plan_ms;
+    row->status = outcome.rowStatus();
+    const bool planned = outcome.ok() || outcome.status == StepStatus::kEmptyPath;
+    if (!planned) {
+      row->message = outcome.error.toString();
+      if (outcome.status == StepStatus::kPlanFailed) {
+        logger_.warn("frame {}: {}: {}", frame.index,
+                     config::Experiment::methodName(row->field, row->planner),
+                     outcome.error.toString());
+      }
       return;
     }
-    PlanOutcome plan = planOn(*setup_.plugins.planner(row->planner), obs, fr ? &fr->field : nullptr,
-                              setup_.settings.time_budget_ms,
-                              experiment_.seed + static_cast<std::uint64_t>(frame.index),
-                              states_.of(row->field, row->planner));
-    row->times.plan_ms = plan.ms;
-    if (!plan.status.isOk()) {
-      row->status = "failed";
-      row->message = plan.status.toString();
-      logger_.warn("frame {}: {}: {}", frame.index,
-                   config::Experiment::methodName(row->field, row->planner),
-                   plan.status.toString());
-      return;
-    }
-    row->status = std::string(plugin::planStatusName(plan.result.debug.status));
-    row->message = plan.result.debug.note;
-    row->path = plan.result.path;
+    row->message = outcome.result.debug.note;
+    row->path = outcome.result.path;
     if (setup_.settings.metrics_enabled) scoreRow(truth, setup_.settings.metric, row);
     if (draw) {
       const auto tv = Clock::now();
-      viz_.drawPlan(frame.sequence, frame.index, *row, fr ? &fr->field : nullptr, plan.result, obs);
+      const core::OrField* field = outcome.field ? &outcome.field->field : nullptr;
+      viz_.drawPlan(frame.sequence, frame.index, *row, field, outcome.result, obs);
       viz_ms_ += msSince(tv);
     }
   }

@@ -19,6 +19,7 @@
 #include "orfield/pipeline/folder_lock.hpp"
 #include "orfield/pipeline/frame_stages.hpp"
 #include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/method_step.hpp"
 #include "orfield/pipeline/progress.hpp"
 #include "orfield/pipeline/run_setup.hpp"
 #include "orfield/pipeline/summary.hpp"
@@ -207,40 +208,38 @@ class DriveLoop {
     return core::Status::ok();
   }
 
-  // One cycle: observation, the method's field, its plan; the path goes back stamped with the
-  // time it becomes available.
+  // One cycle: observation, then the method step; the path goes back as a trajectory stamped
+  // with the time it becomes available (the frame's stamp plus the cycle's compute time x the
+  // realtime factor). A cycle without a path (any failure, empty_path) sends nothing: the car
+  // keeps its previous plan (and stops at its end).
   core::Status planCycle(plugin::Driver& driver, const DriveUnit& unit,
                          const std::shared_ptr<core::Frame>& frame, observe::Observer& observer,
                          std::any* planner_state, CycleTally* cycles) {
     const auto& [field_id, planner_id] = setup_.pairs[unit.pair];
     const auto t0 = Clock::now();
     auto obs = observer.observe(frame);
-    core::Path path;
+    MethodOutcome outcome;
     if (obs) {
-      const std::vector<std::string> ids =
-          field_id == "none" ? std::vector<std::string>{} : std::vector<std::string>{field_id};
       const std::string where = unit.scene->id + " t=" + std::to_string(frame->stamp_s);
-      const FrameFields fields = computeFields(setup_.plugins, ids, obs.value(), where, logger_);
-      const FieldResult* fr = fieldOf(fields, field_id);
-      if (!fr || fr->status.isOk()) {
-        PlanOutcome plan =
-            planOn(*setup_.plugins.planner(planner_id), obs.value(), fr ? &fr->field : nullptr,
-                   setup_.settings.time_budget_ms,
-                   experiment_.seed + static_cast<std::uint64_t>(frame->index), planner_state);
-        if (plan.status.isOk()) path = std::move(plan.result.path);
-      }
+      const FrameFields fields =
+          computeFields(setup_.plugins, fieldIdsOf(field_id), obs.value(), where, logger_);
+      const MethodStep step{field_id, planner_id, setup_.settings.time_budget_ms,
+                            experiment_.seed + static_cast<std::uint64_t>(frame->index),
+                            planner_state};
+      outcome = runMethod(setup_.plugins, step, obs.value(), fields);
+      outcome.field = nullptr;  // `fields` ends here
+    } else {
+      outcome = failedBeforeMethod(StepStatus::kObserveFailed, obs.status());
     }
     const double ms = msSince(t0);
     cycles->ms.push_back(ms);
     if (ms * settings_.realtime_factor > settings_.cycle_budget_ms) ++cycles->late;
-    if (path.size() < 2) {
-      ++cycles->plan_failures;  // the car keeps its previous plan (and stops at its end)
+    if (!outcome.ok()) {
+      ++cycles->plan_failures;
       return core::Status::ok();
     }
-    core::Trajectory t;
-    for (const Eigen::Vector2d& p : path.points) t.poses.push_back({p.x(), p.y(), 0.0});
-    t.stamps_s.push_back(frame->stamp_s + ms / 1000.0 * settings_.realtime_factor);
-    return driver.command(t);
+    return driver.command(trajectoryOf(outcome.result.path,
+                                       frame->stamp_s + ms / 1000.0 * settings_.realtime_factor));
   }
 
   void finish(const DriveTally& tally, const CycleTally& cycles, DriveRecord* rec) const {

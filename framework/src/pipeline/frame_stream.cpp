@@ -1,6 +1,7 @@
 #include "orfield/pipeline/frame_stream.hpp"
 
 #include <algorithm>
+#include <exception>
 
 #include "orfield/plugin/frame_access.hpp"
 
@@ -26,51 +27,90 @@ void FrameStream::noteDelivered(const core::Frame& frame) {
   last_index_ = frame.index;
 }
 
-FrameStream::Read FrameStream::readOnce(std::shared_ptr<core::Frame>* out, core::Status* status) {
+core::Status FrameStream::callNext(core::Frame* frame) {
+  try {
+    return driver_.next(frame);
+  } catch (const std::exception& e) {
+    return core::internalError(std::string("driver next() threw: ") + e.what());
+  } catch (...) {
+    return core::internalError("driver next() threw an unknown exception");
+  }
+}
+
+core::Status FrameStream::tooManyFailures(const core::Status& last) const {
+  return last.withContext("driver failed " + std::to_string(max_failures_) +
+                          " frames in a row, stopping; last error");
+}
+
+FrameStream::ReadOne FrameStream::readOnce() {
   auto frame = std::make_shared<core::Frame>();
   frame->index = kUnnamed;
   ++whole_reads_;
-  const core::Status st = driver_.next(frame.get());
-  if (st.code() == core::StatusCode::kEndOfData) return Read::kEnd;
+  ReadOne out;
+  out.status = callNext(frame.get());
+  const core::Status& st = out.status;
+  if (st.code() == core::StatusCode::kEndOfData) return out;  // kEnd
   if (st.isOk()) {
     noteDelivered(*frame);
-    *out = std::move(frame);
-    return Read::kFrame;
+    failures_in_row_ = 0;
+    out.kind = ReadKind::kFrame;
+    out.frame = std::move(frame);
+    return out;
   }
   ++errors_;
-  *status = st;
   if (isNewNamedFrame(*frame)) {  // the driver skipped this frame: it costs only its rows
     ++read_failures_;
     logger_->error("driver: frame {} of sequence '{}' skipped: {}", frame->index, frame->sequence,
                    st.toString());
     pending_.push_back({frame->sequence, frame->index, st});
     noteDelivered(*frame);
-    return Read::kSkipped;
+    failures_in_row_ = 0;
+    out.kind = ReadKind::kSkipped;
+    return out;
   }
+  if (st.code() == core::StatusCode::kTimeout) {
+    logger_->warn("driver: {}", st.toString());
+    out.kind = ReadKind::kTimeout;
+    return out;
+  }
+  ++failures_in_row_;
   logger_->error("driver: {}", st.toString());
-  return Read::kFailed;
+  out.kind = ReadKind::kFailed;
+  return out;
+}
+
+FrameStream::ReadOne FrameStream::readOne() {
+  if (seeking_) {
+    return {ReadKind::kFailed, nullptr,
+            core::failedPrecondition("frame stream: readOne() on a seeking stream (planReads)")};
+  }
+  const auto t0 = Clock::now();
+  ReadOne read = readOnce();
+  last_read_ms_ = msSince(t0);
+  last_whole_ = true;
+  return read;
 }
 
 core::Expected<std::shared_ptr<core::Frame>> FrameStream::next() {
   return seeking_ ? nextSeeking() : nextSequential();
 }
 
+// The offline read: a timeout is retried and counted as a failure (no data will come later).
 core::Expected<std::shared_ptr<core::Frame>> FrameStream::nextSequential() {
-  last_whole_ = true;
-  for (int consecutive = 0;;) {
-    std::shared_ptr<core::Frame> frame;
-    core::Status st;
-    const auto t0 = Clock::now();
-    const Read read = readOnce(&frame, &st);
-    last_read_ms_ = msSince(t0);
-    if (read == Read::kEnd) return std::shared_ptr<core::Frame>();
-    if (read == Read::kFrame) return frame;
-    if (read == Read::kSkipped) {
-      consecutive = 0;
-      continue;
-    }
-    if (++consecutive >= kMaxConsecutiveFailures) {
-      return st.withContext("driver failed 10 frames in a row, stopping; last error");
+  for (;;) {
+    ReadOne read = readOne();
+    switch (read.kind) {
+      case ReadKind::kEnd:
+        return std::shared_ptr<core::Frame>();
+      case ReadKind::kFrame:
+        return std::move(read.frame);
+      case ReadKind::kSkipped:
+        continue;
+      case ReadKind::kTimeout:
+        ++failures_in_row_;
+        [[fallthrough]];
+      case ReadKind::kFailed:
+        if (gaveUp()) return tooManyFailures(read.status);
     }
   }
 }
@@ -78,7 +118,7 @@ core::Expected<std::shared_ptr<core::Frame>> FrameStream::nextSequential() {
 // Pose-only frames come from the walk; a whole one is read at its position (seeking there when
 // the driver is elsewhere) with the sequential read's failure handling.
 core::Expected<std::shared_ptr<core::Frame>> FrameStream::nextSeeking() {
-  for (int consecutive = 0;;) {
+  for (;;) {
     if (position_ >= planned_.size()) return std::shared_ptr<core::Frame>();
     const Planned& planned = planned_[position_];
     if (!planned.whole) {
@@ -94,34 +134,32 @@ core::Expected<std::shared_ptr<core::Frame>> FrameStream::nextSeeking() {
                                   .withContext("driver seek(" + std::to_string(position_) + ")"));
       driver_at_ = position_;
     }
-    std::shared_ptr<core::Frame> frame;
-    core::Status st;
-    const Read read = readOnce(&frame, &st);
+    ReadOne read = readOnce();
     last_read_ms_ = msSince(t0);
     last_whole_ = true;
-    if (read == Read::kEnd) {
+    if (read.kind == ReadKind::kEnd) {
       return core::internalError("driver: seek(" + std::to_string(position_) +
                                  ") then next() reports the end, but its pose-only walk had " +
                                  std::to_string(planned_.size()) + " frames");
     }
-    if (read == Read::kFailed) {
-      if (++consecutive >= kMaxConsecutiveFailures)
-        return st.withContext("driver failed 10 frames in a row, stopping; last error");
+    if (read.kind == ReadKind::kTimeout) ++failures_in_row_;
+    if (read.kind == ReadKind::kFailed || read.kind == ReadKind::kTimeout) {
+      if (gaveUp()) return tooManyFailures(read.status);
       continue;
     }
-    consecutive = 0;
     ++position_;
     ++driver_at_;
-    if (read == Read::kSkipped) continue;
+    if (read.kind == ReadKind::kSkipped) continue;
     const core::Frame& walked = *planned.pose_only;
-    if (frame->index != walked.index || frame->sequence != walked.sequence) {
+    const core::Frame& frame = *read.frame;
+    if (frame.index != walked.index || frame.sequence != walked.sequence) {
       return core::internalError(
           "driver: the whole read at " + positionText(position_ - 1) + " delivered frame " +
-          std::to_string(frame->index) + " of sequence '" + frame->sequence +
+          std::to_string(frame.index) + " of sequence '" + frame.sequence +
           "', its pose-only read frame " + std::to_string(walked.index) + " of '" +
           walked.sequence + "' (seek and pose-only reads must agree)");
     }
-    return frame;
+    return std::move(read.frame);
   }
 }
 

@@ -49,8 +49,8 @@ eval::MetricResult metricFrom(const json& j) {
 }  // namespace
 
 bool ResultRecord::failed() const {
-  return status == "failed" || status == "field_failed" || status == "observe_failed" ||
-         status == "read_failed";
+  return status == "plan_failed" || status == "field_failed" || status == "observe_failed" ||
+         status == "read_failed" || status == "failed";  // failed: plan_failed before issue 27
 }
 
 bool ResultRecord::hasNonFiniteMetric() const {

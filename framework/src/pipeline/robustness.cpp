@@ -13,6 +13,8 @@
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/picture.hpp"
 #include "orfield/pipeline/frame_stages.hpp"
+#include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/method_step.hpp"
 #include "orfield/pipeline/run_setup.hpp"
 #include "orfield/pipeline/run_viz.hpp"
 #include "orfield/plugin/planner.hpp"
@@ -28,7 +30,7 @@ observe::Rgb colourOf(std::size_t method) { return methodColour(method); }
 struct Row {
   double angle_deg = 0.0;
   std::size_t method = 0;
-  std::string status;  // plan status name, or field_failed / failed / empty_path / observe_failed
+  std::string status;  // the method step's row status (MethodOutcome::rowStatus)
   InsideCount count;
   core::Path path;  // ego frame
   bool ok() const { return count.points > 0; }
@@ -107,30 +109,46 @@ RunSetup::AdjustObservation rotationObservation(const config::Experiment& experi
   };
 }
 
-// Streams up to the analysed frame; the frames before it go into the scan history (without their
-// route: the localiser of each rotation starts afresh on the rotated route).
-core::Expected<std::shared_ptr<core::Frame>> streamToFrame(plugin::Driver& driver,
-                                                           std::int64_t index,
-                                                           observe::Observer* history) {
+// The analysed frame and the frames before it the driver could not read.
+struct Target {
+  std::shared_ptr<core::Frame> frame;        // null when the analysed frame itself is unreadable
+  std::vector<FrameReadFailure> unreadable;  // up to and including the analysed index
+};
+
+// Streams up to the analysed frame through FrameStream; the frames before it go into the scan
+// history (without their route: the localiser of each rotation starts afresh on the rotated
+// route). A frame the driver could not read is left out of the history and recorded; the
+// analysed frame unreadable gives a Target without a frame (read_failed rows).
+core::Expected<Target> streamToFrame(plugin::Driver& driver, std::int64_t index,
+                                     observe::Observer* history,
+                                     const std::shared_ptr<spdlog::logger>& logger) {
+  FrameStream stream(driver, logger);
+  Target out;
   std::int64_t last_index = -1;
   for (;;) {
-    auto frame = std::make_shared<core::Frame>();
-    const core::Status st = driver.next(frame.get());
-    if (st.code() == core::StatusCode::kEndOfData) break;
-    if (!st.isOk()) return st.withContext("robustness: driver");
+    auto next = stream.next();
+    for (FrameReadFailure& f : stream.takeReadFailures()) {
+      last_index = f.index;
+      if (f.index <= index) out.unreadable.push_back(std::move(f));
+    }
+    if (!next) return next.status().withContext("robustness");
+    std::shared_ptr<core::Frame> frame = next.value();
+    if (!frame) break;
     last_index = frame->index;
     if (frame->index == index) {
       if (!frame->route || frame->route->size() < 2) {
         return core::failedPrecondition("frame " + std::to_string(index) +
                                         ": the driver gives no OSM route to rotate");
       }
-      return frame;
+      out.frame = std::move(frame);
+      return out;
     }
     if (frame->index > index) break;
     frame->route.reset();
     frame->ground_truth.reset();
     history->remember(std::move(frame));
   }
+  if (!out.unreadable.empty() && out.unreadable.back().index == index) return out;
   return core::Status(core::StatusCode::kOutOfRange,
                       "--frame " + std::to_string(index) +
                           ": the sequence has no such frame (last index " +
@@ -142,7 +160,7 @@ struct Rotations {
   std::optional<core::Observation> reference;  // the unrotated observation, for the pictures
 };
 
-// Every method on one rotated observation.
+// Every method on one rotated observation: its method step, each case without planner history.
 void planOneRotation(const config::Experiment& experiment, const RunSetup& setup,
                      const core::Observation& obs, double angle_deg, int k, spdlog::logger& logger,
                      std::vector<Row>* rows) {
@@ -150,36 +168,42 @@ void planOneRotation(const config::Experiment& experiment, const RunSetup& setup
   const FrameFields fields = computeFields(setup.plugins, setup.field_ids, obs, where, logger);
   PairStates states;  // every case starts without history: one slot per pair, empty
   for (std::size_t m = 0; m < setup.pairs.size(); ++m) {
-    Row row{angle_deg, m, "", {}, {}};
-    const FieldResult* fr = fieldOf(fields, setup.pairs[m].first);
-    if (fr && !fr->status.isOk()) {
-      row.status = "field_failed";
-      rows->push_back(std::move(row));
-      continue;
-    }
-    PlanOutcome plan =
-        planOn(*setup.plugins.planner(setup.pairs[m].second), obs, fr ? &fr->field : nullptr,
-               setup.settings.time_budget_ms, experiment.seed + static_cast<std::uint64_t>(k),
-               states.of(setup.pairs[m].first, setup.pairs[m].second));
-    if (!plan.status.isOk()) {
-      logger.warn("{}: {}: {}", where, setup.methodName(m), plan.status.toString());
-      row.status = "failed";
-    } else if (plan.result.path.empty()) {
-      row.status = "empty_path";
-    } else {
-      row.status = std::string(plugin::planStatusName(plan.result.debug.status));
-      row.count = countInsideFreeSpace(plan.result.path, *obs.free_space);
-      row.path = std::move(plan.result.path);
+    const auto& [field, planner] = setup.pairs[m];
+    const MethodStep step{field, planner, setup.settings.time_budget_ms,
+                          experiment.seed + static_cast<std::uint64_t>(k),
+                          states.of(field, planner)};
+    MethodOutcome outcome = runMethod(setup.plugins, step, obs, fields);
+    Row row{angle_deg, m, outcome.rowStatus(), {}, {}};
+    if (outcome.status == StepStatus::kPlanFailed) {
+      logger.warn("{}: {}: {}", where, setup.methodName(m), outcome.error.toString());
+    } else if (outcome.ok()) {
+      row.count = countInsideFreeSpace(outcome.result.path, *obs.free_space);
+      row.path = std::move(outcome.result.path);
     }
     rows->push_back(std::move(row));
   }
 }
 
+// The rows of a case that never reached its methods (read_failed, observe_failed).
+void failedRotation(const RunSetup& setup, double angle_deg, const MethodOutcome& failed,
+                    std::vector<Row>* rows) {
+  for (std::size_t m = 0; m < setup.pairs.size(); ++m)
+    rows->push_back({angle_deg, m, failed.rowStatus(), {}, {}});
+}
+
+// Every rotation's rows; the analysed frame unreadable: read_failed rows for every case.
 core::Expected<Rotations> planRotations(const config::Experiment& experiment, const RunSetup& setup,
-                                        const observe::Observer& history, const core::Frame& target,
+                                        const observe::Observer& history, const Target& read,
                                         int angles, double step_deg, spdlog::logger& logger) {
-  const core::Pose2 ego = core::toPose2(target.pose);
   Rotations out;
+  if (!read.frame) {
+    const MethodOutcome failed =
+        failedBeforeMethod(StepStatus::kReadFailed, read.unreadable.back().status);
+    for (int k = 0; k < angles; ++k) failedRotation(setup, k * step_deg, failed, &out.rows);
+    return out;
+  }
+  const core::Frame& target = *read.frame;
+  const core::Pose2 ego = core::toPose2(target.pose);
   for (int k = 0; k < angles; ++k) {
     const double angle_deg = k * step_deg;
     auto frame = std::make_shared<core::Frame>(target);
@@ -195,8 +219,8 @@ core::Expected<Rotations> planRotations(const config::Experiment& experiment, co
     }
     if (!obs) {
       logger.warn("robustness: {} deg: {}", angle_deg, obs.status().toString());
-      for (std::size_t m = 0; m < setup.pairs.size(); ++m)
-        out.rows.push_back({angle_deg, m, "observe_failed", {}, {}});
+      failedRotation(setup, angle_deg, failedBeforeMethod(StepStatus::kObserveFailed, obs.status()),
+                     &out.rows);
       continue;
     }
     if (k == 0) out.reference = obs.value();
@@ -273,12 +297,26 @@ core::Status writeRobustnessPictures(const fs::path& dir, const Rotations& rotat
   return core::Status::ok();
 }
 
+// The frames the driver could not read, said in the report: the analysed one (every row
+// read_failed) or earlier ones (missing from the scan history).
+std::string unreadableNote(const Target& read, std::int64_t frame) {
+  std::string note;
+  for (const FrameReadFailure& f : read.unreadable) {
+    note += "Frame " + std::to_string(f.index) + " could not be read (" + f.status.toString() +
+            (f.index == frame ? "): every row is read_failed.\n\n"
+                              : "): its scan is missing from the scan history.\n\n");
+  }
+  return note;
+}
+
 core::Status writeRobustnessReport(const fs::path& dir, const config::Experiment& experiment,
-                                   const core::Frame& target, const RobustnessOptions& options,
-                                   int angles, const std::vector<RobustnessMethodResult>& results) {
+                                   const Target& read, const RobustnessOptions& options, int angles,
+                                   const std::vector<RobustnessMethodResult>& results) {
+  const std::string sequence = read.frame ? read.frame->sequence : read.unreadable.back().sequence;
   std::ostringstream md;
   md << "# Robustness analysis: " << experiment.name << "\n\n"
-     << "Sequence " << target.sequence << ", frame " << options.frame << ": the whole OSM route "
+     << unreadableNote(read, options.frame) << "Sequence " << sequence << ", frame "
+     << options.frame << ": the whole OSM route "
      << "rotated about the ego from 0 to 360 deg in steps of " << fixed(options.step_deg, 1)
      << " deg (" << angles << " rotations). Each method plans on every rotated route; its "
      << "path, resampled every 0.5 m, is checked against the observation's free space (points "
@@ -325,22 +363,24 @@ core::Expected<std::vector<RobustnessMethodResult>> runRobustness(
   auto driver = PluginSet::createDriver(experiment, host, logger);
   if (!driver) return driver.status();
   observe::Observer history(setup->observation);
-  auto target = streamToFrame(*driver.value(), options.frame, &history);
+  auto target = streamToFrame(*driver.value(), options.frame, &history, logger);
   if (!target) return target.status();
 
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec) return core::ioError(options.out_dir.string() + ": cannot create: " + ec.message());
   const int angles = static_cast<int>(std::ceil(360.0 / options.step_deg - 1e-9));
-  auto rotations = planRotations(experiment, setup.value(), history, *target.value(), angles,
+  auto rotations = planRotations(experiment, setup.value(), history, target.value(), angles,
                                  options.step_deg, *logger);
   if (!rotations) return rotations.status();
   std::vector<RobustnessMethodResult> results = perMethod(setup.value(), rotations->rows);
   ORFIELD_RETURN_IF_ERROR(writeRobustnessCsv(options.out_dir, rotations->rows, results));
+  if (target->frame) {
+    ORFIELD_RETURN_IF_ERROR(
+        writeRobustnessPictures(options.out_dir, rotations.value(), *target->frame, results));
+  }
   ORFIELD_RETURN_IF_ERROR(
-      writeRobustnessPictures(options.out_dir, rotations.value(), *target.value(), results));
-  ORFIELD_RETURN_IF_ERROR(writeRobustnessReport(options.out_dir, experiment, *target.value(),
-                                                options, angles, results));
+      writeRobustnessReport(options.out_dir, experiment, target.value(), options, angles, results));
   return results;
 }
 

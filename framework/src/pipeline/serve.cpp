@@ -1,6 +1,6 @@
 // runServe: the experiment's setup for one method (RunSetup, its PluginSet), the driver, the
-// cycle compute (Observer, computeFields, planOn: the stages of `ablate` and `drive`), the
-// ServeLoop and the run folder's record.
+// cycle compute (Observer, computeFields and the method step runMethod: the stages of `ablate`,
+// `robustness` and `drive`), the ServeLoop and the run folder's record.
 #include "orfield/pipeline/serve.hpp"
 
 #include <any>
@@ -10,6 +10,7 @@
 #include "orfield/observe/observer.hpp"
 #include "orfield/pipeline/folder_lock.hpp"
 #include "orfield/pipeline/frame_stages.hpp"
+#include "orfield/pipeline/method_step.hpp"
 #include "orfield/pipeline/run_setup.hpp"
 #include "orfield/pipeline/summary.hpp"
 
@@ -27,33 +28,22 @@ class MethodCompute {
 
   CycleOutput operator()(const std::shared_ptr<const core::Frame>& frame) {
     const auto& [field_id, planner_id] = setup_.pairs.front();
+    const MethodStep step{field_id, planner_id, setup_.settings.time_budget_ms,
+                          seed_ + static_cast<std::uint64_t>(frame->index), &state_};
     CycleOutput out;
     auto obs = observer_.observe(frame);
     if (!obs) {
-      out.status = obs.status().withContext("observation");
+      out.status = failedBeforeMethod(StepStatus::kObserveFailed, obs.status()).failure(step);
       return out;
     }
     out.observation = std::move(obs.value());
-    const std::vector<std::string> ids =
-        field_id == "none" ? std::vector<std::string>{} : std::vector<std::string>{field_id};
-    FrameFields fields = computeFields(setup_.plugins, ids, *out.observation,
+    FrameFields fields = computeFields(setup_.plugins, fieldIdsOf(field_id), *out.observation,
                                        "frame " + std::to_string(frame->index), *logger_);
-    const FieldResult* fr = fieldOf(fields, field_id);
-    if (fr && !fr->status.isOk()) {
-      out.status = fr->status.withContext("field " + field_id);
-      return out;
-    }
-    PlanOutcome plan = planOn(*setup_.plugins.planner(planner_id), *out.observation,
-                              fr ? &fr->field : nullptr, setup_.settings.time_budget_ms,
-                              seed_ + static_cast<std::uint64_t>(frame->index), &state_);
-    if (fr) out.field = std::move(fields.at(field_id).field);
-    if (!plan.status.isOk()) {
-      out.status = plan.status.withContext("planner " + planner_id);
-    } else if (plan.result.path.size() < 2) {
-      out.status = core::internalError("planner " + planner_id + ": a path of " +
-                                       std::to_string(plan.result.path.size()) + " points");
-    }
-    out.path = std::move(plan.result.path);
+    MethodOutcome outcome = runMethod(setup_.plugins, step, *out.observation, fields);
+    out.status = outcome.failure(step);
+    if (outcome.status == StepStatus::kFieldFailed) return out;
+    if (outcome.field) out.field = std::move(fields.at(field_id).field);
+    out.path = std::move(outcome.result.path);
     return out;
   }
 

@@ -7,25 +7,14 @@
 #include <exception>
 #include <vector>
 
+#include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/method_step.hpp"
+
 #include "elapsed.hpp"
 #include "serve_worker.hpp"
 
 namespace orfield::pipeline {
 namespace {
-
-// The path as a trajectory: headings along it, every stamp the time it becomes available.
-core::Trajectory trajectoryOf(const core::Path& path, double available_s) {
-  core::Trajectory t;
-  const std::size_t n = path.points.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector2d d =
-        k + 1 < n ? path.points[k + 1] - path.points[k]
-                  : (n > 1 ? path.points[k] - path.points[k - 1] : Eigen::Vector2d(1.0, 0.0));
-    t.poses.push_back({path.points[k].x(), path.points[k].y(), std::atan2(d.y(), d.x())});
-  }
-  t.stamps_s.assign(n, available_s);
-  return t;
-}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -75,6 +64,7 @@ struct ServeLoop::Impl {
   ServeLoopParams params;
   RecordSink sink;
   std::shared_ptr<spdlog::logger> logger;
+  FrameStream stream;  // every next(): its errors, skips and failures in a row
   ServeSummary summary;
   std::vector<double> cycle_ms;
   Clock::time_point start = Clock::now();
@@ -87,12 +77,16 @@ struct ServeLoop::Impl {
   bool stopped = false;          // the last command was a stop
   bool resent = false;           // the last good path was re-sent and none came since
   bool open_loop_noted = false;  // command() reported kUnimplemented (logged once)
-  int errors_in_row = 0;
   std::int64_t cycles = 0;
 
   Impl(plugin::Driver& d, CycleCompute compute, ServeLoopParams p, std::string method, RecordSink s,
        std::shared_ptr<spdlog::logger> l)
-      : driver(d), worker(std::move(compute)), params(p), sink(std::move(s)), logger(std::move(l)) {
+      : driver(d),
+        worker(std::move(compute)),
+        params(p),
+        sink(std::move(s)),
+        logger(std::move(l)),
+        stream(d, logger, p.max_consecutive_errors) {
     summary.method = std::move(method);
     summary.deadline_ms = params.deadline_ms;
   }
@@ -289,7 +283,7 @@ struct ServeLoop::Impl {
     c.rec.outcome = "failed";
     c.rec.error = "next(): " + st.toString();
     ++summary.failed;
-    logger->warn("serve: {} ({} in a row)", c.rec.error, errors_in_row);
+    logger->warn("serve: {} ({} in a row)", c.rec.error, stream.failuresInRow());
     badCycle(c, c.rec.error);
     c.rec.cycle_ms = msSince(arrival);
     publish(c, nullptr);
@@ -310,37 +304,38 @@ struct ServeLoop::Impl {
     logger->info("serve: {}", summaryLine(summary));
   }
 
-  // One next() call and what it leads to; false when the loop ends.
+  // One next() call (through the FrameStream) and what it leads to; false when the loop ends.
+  // A frame the driver named and skipped is a failed cycle that resets the count in a row, as
+  // in every runner (pipeline/frame_stream.hpp).
   bool step() {
     if (params.max_cycles > 0 && cycles >= params.max_cycles) {
       finish(ServeEnd::kMaxCycles, "cycle limit reached (" + std::to_string(cycles) + ")");
       return false;
     }
-    auto frame = std::make_shared<core::Frame>();
-    const core::Status st = guarded("next()", [&] { return driver.next(frame.get()); });
+    FrameStream::ReadOne read = stream.readOne();
     const auto arrival = Clock::now();
     if (stopRequested()) {
       finish(ServeEnd::kSignal, "stopped by signal");
       return false;
     }
-    if (st.isOk()) {
-      errors_in_row = 0;
-      serveFrame(frame, arrival);
-      return true;
+    switch (read.kind) {
+      case FrameStream::ReadKind::kFrame:
+        serveFrame(read.frame, arrival);
+        return true;
+      case FrameStream::ReadKind::kEnd:
+        finish(ServeEnd::kEndOfData, "end of data: " + read.status.message());
+        return false;
+      case FrameStream::ReadKind::kTimeout:
+        onTimeout(read.status, arrival);
+        return true;
+      case FrameStream::ReadKind::kSkipped:
+      case FrameStream::ReadKind::kFailed:
+        onNextError(read.status, arrival);
+        break;
     }
-    if (st.code() == core::StatusCode::kEndOfData) {
-      finish(ServeEnd::kEndOfData, "end of data: " + st.message());
-      return false;
-    }
-    if (st.code() == core::StatusCode::kTimeout) {
-      onTimeout(st, arrival);
-      return true;
-    }
-    ++errors_in_row;
-    onNextError(st, arrival);
-    if (errors_in_row < params.max_consecutive_errors) return true;
-    finish(ServeEnd::kErrors,
-           std::to_string(errors_in_row) + " driver errors in a row; the last: " + st.toString());
+    if (!stream.gaveUp()) return true;
+    finish(ServeEnd::kErrors, std::to_string(stream.failuresInRow()) +
+                                  " driver errors in a row; the last: " + read.status.toString());
     return false;
   }
 };

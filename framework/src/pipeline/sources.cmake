@@ -21,6 +21,7 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/frame_stream.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sequence_alignment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frame_stages.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/method_step.cpp
   ${CMAKE_CURRENT_LIST_DIR}/row_evaluation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/folder_lock.cpp
   ${CMAKE_CURRENT_LIST_DIR}/config_hash.cpp

@@ -345,7 +345,7 @@ TEST_F(AblationTest, ADriverWithoutGroundTruthIsAClearErrorWhenMetricsAreAsked) 
   EXPECT_EQ(ok->rows, 9);
 }
 
-TEST_F(AblationTest, AFailingPairIsARowMarkedFailedAndTheRunGoesOn) {
+TEST_F(AblationTest, AFailingPairIsARowMarkedPlanFailedAndTheRunGoesOn) {
   // Field-Bezier needs a field: with `none` every call fails with a Status.
   std::string text = kSmall;
   text.replace(text.find("ablation:"), std::string::npos, "ablation: [[none, Bez], [IOr, Bez]]\n");
@@ -356,7 +356,7 @@ TEST_F(AblationTest, AFailingPairIsARowMarkedFailedAndTheRunGoesOn) {
   EXPECT_EQ(s->failed_rows, 8);
   const auto csv = readLines(root_ / "failing" / "results.csv");
   EXPECT_NE(csv[1].find(",none,Bez,"), std::string::npos);
-  EXPECT_NE(csv[1].find(",failed,"), std::string::npos) << csv[1];
+  EXPECT_NE(csv[1].find(",plan_failed,"), std::string::npos) << csv[1];  // "failed" before issue 27
   std::ifstream md(root_ / "failing" / "summary.md");
   const std::string text_md((std::istreambuf_iterator<char>(md)), {});
   EXPECT_NE(text_md.find("Failed rows (a plugin or the driver returned an error; no metrics): 8"),
@@ -408,28 +408,7 @@ TEST_F(AblationTest, ResumingWithAChangedConfigIsRefusedNamingWhatChanged) {
 // Issue 16 item 4: one unreadable scan stopped the run after ten retries of the same frame,
 // with no summary. Now it costs its own rows (read_failed) and the run goes on.
 TEST_F(AblationTest, AnUnreadableScanCostsOnlyItsFrameAndIsCounted) {
-  const fs::path seq = root_ / "kitti" / "sequences" / "05";
-  fs::create_directories(seq / "velodyne");
-  const io::KittiCalib calib = io::kittiOdometryCalib();
-  std::vector<core::Pose3> lidar;
-  for (int i = 0; i < 6; ++i) {
-    core::Pose3 p = core::Pose3::Identity();
-    p.translation() << 1.0 * i, 0.0, 0.0;
-    lidar.push_back(p);
-  }
-  std::ofstream(seq / "calib.txt") << io::formatCalib(calib);
-  std::ofstream(seq / "poses.txt") << io::formatPoses(io::lidarToCameraPoses(lidar, calib.tr));
-  core::Path route;
-  route.points = {{-5.0, 0.0}, {100.0, 0.0}};
-  std::ofstream(seq / "guidance_osm.txt") << io::formatGuidance(route);
-  core::PointCloud cloud;
-  cloud.points = {{5.f, 0.f, -1.7f, 0.2f}};
-  for (int i = 0; i < 6; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "%06d.bin", i);
-    std::ofstream(seq / "velodyne" / name, std::ios::binary)
-        << (i == 2 ? std::string("fifteen bytes..") : io::encodeVelodyneBin(cloud));
-  }
+  test::writeKittiWithBadScan(root_, 6, 2);
   const config::Experiment e = load(
       "name: bad_scan\n"
       "driver: {plugin: replay, root: kitti, sequence: \"05\", future_length_m: 20}\n"

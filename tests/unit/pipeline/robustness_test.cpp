@@ -1,6 +1,7 @@
 // The robustness analysis on a small simulated town: one row per rotation and method, shares in
 // [0, 1], the unrotated route planning mostly on the road, the pictures; and the bad inputs
-// (no free space, a frame past the end, a bad step).
+// (no free space, a frame past the end, a bad step); an unreadable scan before the analysed frame
+// is recorded, not fatal, and the analysed frame unreadable gives read_failed rows.
 #include "orfield/pipeline/robustness.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "experiment_run_fixture.hpp"
 #include "orfield/log/logging.hpp"
 
 namespace orfield::pipeline {
@@ -155,6 +157,49 @@ TEST_F(RobustnessTest, FramePastTheEndIsAnErrorNamingTheFrame) {
       << results.status().message();
   EXPECT_NE(results.status().message().find("last index 5"), std::string::npos)
       << results.status().message();
+}
+
+std::string fileText(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Issue 27: robustness read the driver raw, so a bad scan before --frame aborted it where ablate
+// records read_failed. Now it reads through FrameStream like every runner.
+TEST_F(RobustnessTest, AnUnreadableScanBeforeTheFrameIsRecordedAndTheAnalysisGoesOn) {
+  test::writeKittiWithBadScan(root_, 6, 2);
+  const fs::path file = root_ / "bad_scan.yaml";
+  std::ofstream(file) << "name: bad_scan\nseed: 3\n"
+                         "driver: {plugin: replay, root: kitti, sequence: \"05\", "
+                         "future_length_m: 20}\n"
+                         "observation: {free_space: geometric}\n"
+                         "fields:\n  IOr: {plugin: initial}\n"
+                         "planners:\n  Bez: {plugin: field_bezier}\n"
+                         "ablation: [[IOr, Bez]]\n";
+  auto e = config::loadExperiment(file, host_);
+  ASSERT_TRUE(e.hasValue()) << e.status().message();
+
+  auto results = run(e.value(), 4, 90.0);
+  ASSERT_TRUE(results.hasValue()) << results.status().message();
+  const auto rows = csvRows(root_ / "out" / "robustness.csv");
+  ASSERT_EQ(rows.size(), 5u);  // header + 4 rotations
+  for (std::size_t k = 1; k < rows.size(); ++k) EXPECT_NE(rows[k][2], "read_failed");
+  const std::string md = fileText(root_ / "out" / "robustness.md");
+  EXPECT_NE(md.find("Frame 2 could not be read"), std::string::npos) << md;
+  EXPECT_NE(md.find("000002.bin"), std::string::npos) << md;
+  EXPECT_NE(md.find("missing from the scan history"), std::string::npos) << md;
+
+  // The analysed frame itself unreadable: every rotation and method is read_failed.
+  auto at_bad = run(e.value(), 2, 90.0);
+  ASSERT_TRUE(at_bad.hasValue()) << at_bad.status().message();
+  ASSERT_EQ(at_bad->size(), 1u);
+  EXPECT_EQ(at_bad->front().plans, 0);
+  EXPECT_EQ(at_bad->front().failed, 4);
+  const auto failed_rows = csvRows(root_ / "out" / "robustness.csv");
+  ASSERT_EQ(failed_rows.size(), 5u);
+  for (std::size_t k = 1; k < failed_rows.size(); ++k) EXPECT_EQ(failed_rows[k][2], "read_failed");
+  EXPECT_NE(fileText(root_ / "out" / "robustness.md").find("every row is read_failed"),
+            std::string::npos);
 }
 
 TEST_F(RobustnessTest, StepOutsideTheRangeIsAnErrorNamingTheOption) {

@@ -5,8 +5,13 @@
 //   The stream records it (`takeReadFailures`, for the runner's `read_failed` rows) and goes on;
 //   such failures never stop the stream.
 // * a driver that truly fails (names no frame, or the same frame again: it did not advance): the
-//   failure is logged and counted and the stream retries; ten in a row stop it with the last
-//   error.
+//   failure is logged and counted and the stream retries; `kMaxConsecutiveFailures` (ten) in a
+//   row stop it with the last error. This is the one definition of "too many errors in a row"
+//   for every runner (serve passes its --max-errors, default the same ten).
+// A driver's exception from next() is a kInternal failure naming the call.
+// Two ways to read: next() (ablate, robustness, drive: retries inside, returns a frame, the end or
+// the stop) and readOne() (serve: one driver call per call, every outcome handed back, since each
+// failed read is a cycle of its own there), with the same classification and the same count.
 // Seeking (planReads, for a driver that implements Driver::seek, plugin/frame_access.hpp): the
 // stream first walks the driver pose-only, then reads whole only the frames a run evaluates and
 // the scan history before each; every other frame is delivered pose-only (sequence, index, stamp,
@@ -54,8 +59,20 @@ class ORFIELD_API FrameStream {
  public:
   static constexpr int kMaxConsecutiveFailures = 10;  // of a driver that does not advance
 
-  FrameStream(plugin::Driver& driver, std::shared_ptr<spdlog::logger> logger)
-      : driver_(driver), logger_(std::move(logger)) {}
+  // `max_failures_in_row` (>= 1): the failures in a row that stop the stream.
+  FrameStream(plugin::Driver& driver, std::shared_ptr<spdlog::logger> logger,
+              int max_failures_in_row = kMaxConsecutiveFailures)
+      : driver_(driver), logger_(std::move(logger)), max_failures_(max_failures_in_row) {}
+
+  // What one driver call gave: a frame, the end of the data, a frame the driver named and skipped
+  // (recorded for takeReadFailures), a timeout (kTimeout: no data yet; not a failure here) or a
+  // failure. `status`: the driver's status when not a frame.
+  enum class ReadKind { kFrame, kEnd, kSkipped, kTimeout, kFailed };
+  struct ReadOne {
+    ReadKind kind = ReadKind::kEnd;
+    std::shared_ptr<core::Frame> frame;  // kFrame
+    core::Status status;
+  };
 
   // Before the first next(): seek where the driver can. Returns whether the stream seeks; a
   // driver whose seek is kUnimplemented, or whose pose-only walk fails (logged), is read
@@ -65,6 +82,13 @@ class ORFIELD_API FrameStream {
   // The next frame, or null at the end of the data. Unreadable frames met on the way are
   // recorded (takeReadFailures), in stream order, before the frame returned.
   core::Expected<std::shared_ptr<core::Frame>> next();
+  // One driver call (sequential streams only: not after planReads seeks). A frame or a skip
+  // resets the failures in a row, a failure adds one; gaveUp() then says the limit is reached.
+  ReadOne readOne();
+  int failuresInRow() const { return failures_in_row_; }
+  bool gaveUp() const { return failures_in_row_ >= max_failures_; }
+  int maxFailuresInRow() const { return max_failures_; }
+
   double lastReadMs() const { return last_read_ms_; }  // of the frame next() returned
   bool lastWasWhole() const { return last_whole_; }    // false: a pose-only frame (seeking)
   std::int64_t errors() const { return errors_; }      // failed next() calls so far, both kinds
@@ -76,13 +100,14 @@ class ORFIELD_API FrameStream {
   std::vector<FrameReadFailure> takeReadFailures();
 
  private:
-  enum class Read { kFrame, kEnd, kSkipped, kFailed };
   struct Planned {
     std::shared_ptr<core::Frame> pose_only;
     bool whole = false;
   };
 
-  Read readOnce(std::shared_ptr<core::Frame>* frame, core::Status* status);
+  ReadOne readOnce();
+  core::Status callNext(core::Frame* frame);
+  core::Status tooManyFailures(const core::Status& last) const;
   core::Expected<std::shared_ptr<core::Frame>> nextSequential();
   core::Expected<std::shared_ptr<core::Frame>> nextSeeking();
   core::Status walkPoses();
@@ -92,6 +117,8 @@ class ORFIELD_API FrameStream {
 
   plugin::Driver& driver_;
   std::shared_ptr<spdlog::logger> logger_;
+  int max_failures_ = kMaxConsecutiveFailures;
+  int failures_in_row_ = 0;
   double last_read_ms_ = 0.0;
   bool last_whole_ = true;
   std::int64_t errors_ = 0;

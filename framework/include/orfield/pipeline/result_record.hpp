@@ -38,8 +38,9 @@ struct ORFIELD_API ResultRecord {
   std::int64_t frame = 0;
   int pair = 0;  // index of the pair in the ablation (the row order inside a frame)
   std::string field, planner, category;
-  std::string status;   // a PlanStatus name, or failed / field_failed / observe_failed /
-                        // read_failed (the driver could not read the frame's scan or labels)
+  std::string status;   // the method step's status (pipeline/method_step.hpp): an ok step as
+                        // its PlanStatus name, else read_failed / observe_failed / field_failed /
+                        // plan_failed / empty_path (`failed`: plan_failed in older folders)
   std::string message;  // the Status or the planner's note
   std::array<eval::MetricResult, 2> paper, arc_length;  // at kRadiiM
   double ground_truth_length_m = 0.0;

@@ -1,7 +1,8 @@
 // ServeLoop: the cycle machinery of `orfield serve` (pipeline/serve.hpp states the contract with
 // the driver: threads, next()'s errors, the watchdog, stops, signals). It is independent of the
-// plugins: it reads frames from a Driver, hands each to a CycleCompute (runServe's is the
-// Observer, the method's field and its planner) on a worker thread, sends the result or the
+// plugins: it reads frames from a Driver through a FrameStream (readOne), hands each to a
+// CycleCompute (runServe's is the Observer and the method step) on a worker thread, sends the
+// result (as trajectoryOf, pipeline/method_step.hpp) or the
 // watchdog's re-send / stop through Driver::command, calls Driver::publish, and gives every cycle
 // to a RecordSink (serve.jsonl). Times are wall-clock milliseconds from the return of next()
 // (the scan's arrival); paths are in the ego frame of their frame [m].
@@ -22,6 +23,7 @@
 #include "orfield/core/path.hpp"
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
+#include "orfield/pipeline/frame_stream.hpp"
 #include "orfield/plugin/driver.hpp"
 
 namespace orfield::pipeline {
@@ -37,9 +39,11 @@ struct CycleOutput {
 using CycleCompute = std::function<CycleOutput(const std::shared_ptr<const core::Frame>& frame)>;
 
 struct ORFIELD_API ServeLoopParams {
-  double deadline_ms = 100.0;       // scan arrival to command [ms], > 0
-  std::int64_t max_cycles = -1;     // next() calls at most (-1: no limit)
-  int max_consecutive_errors = 10;  // next() errors in a row (not timeouts) that end serve, >= 1
+  double deadline_ms = 100.0;    // scan arrival to command [ms], > 0
+  std::int64_t max_cycles = -1;  // next() calls at most (-1: no limit)
+  // next() errors in a row (not timeouts; a skipped frame resets the count) that end serve, >= 1;
+  // the one definition of every runner (FrameStream).
+  int max_consecutive_errors = FrameStream::kMaxConsecutiveFailures;
   const std::atomic<bool>* stop = nullptr;  // a stop request (signal), polled; null: none
 
   core::Status validate() const;
