@@ -7,7 +7,8 @@
 // summaries (summary.md, summary.tex, timing.md) and pictures (viz/) are written from all rows.
 // The runner composes the pipeline's stages (docs/architecture.md section 1): RunSetup (plugins,
 // settings, pairs), the Observer (with the DTW pre-pass when asked), FrameStream, the frame
-// stages (computeFields, planOn), row evaluation, ResultSink (lock, resume, append) and RunViz.
+// stages (computeFields), the method step (runMethod), row evaluation, ResultSink (lock, resume,
+// append) and RunViz.
 #pragma once
 
 #include <spdlog/logger.h>

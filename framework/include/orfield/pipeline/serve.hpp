@@ -1,8 +1,10 @@
 // `orfield serve`: the online loop of one method (field source x planner) of an experiment on
 // its driver (a vehicle, a replay, the simulator in closed loop). Each scan the driver delivers
-// becomes a Frame; the Observer, the method's field and its plan are computed with the same
-// stages as `ablate` and `drive` (observe/observer.hpp, pipeline/frame_stages.hpp), and the path
-// goes back through Driver::command within a deadline, guarded by a watchdog.
+// becomes a Frame (read through pipeline/frame_stream.hpp, as every runner reads); the Observer,
+// the method's field and its plan are computed with the same stages as `ablate`, `robustness` and
+// `drive` (observe/observer.hpp, pipeline/frame_stages.hpp, the method step of
+// pipeline/method_step.hpp), and the path goes back through Driver::command within a deadline,
+// guarded by a watchdog.
 //
 // THE CONTRACT WITH A DRIVER (plugin/driver.hpp), as serve relies on it:
 //
@@ -23,9 +25,11 @@
 //     come, so keep the timeout short (about 0.5 s).
 //   * kEndOfData: no more frames; serve sends a final stop and ends normally (exit 0).
 //   * any other error (a malformed cloud the driver consumed and rejected, a transform that
-//     failed): logged, recorded (CycleReport::last_error), a failed cycle (the watchdog's rule
-//     below); serve goes on with next(). `max_consecutive_errors` (default 10) such errors in a
-//     row end serve with that error (exit 1) after a final stop.
+//     failed, an exception from next()): logged, recorded (CycleReport::last_error), a failed
+//     cycle (the watchdog's rule below); serve goes on with next(). `max_consecutive_errors`
+//     (default 10, FrameStream::kMaxConsecutiveFailures) such errors in a row end serve with that
+//     error (exit 1) after a final stop. An error that names a new frame (the driver skipped it
+//     and advanced) is a failed cycle too, but resets the count, as in every runner.
 //
 // command(trajectory). The plan of a frame, in the ego frame of that frame, its stamps_s all
 // equal to the time the plan becomes available: the frame's stamp_s + the cycle's measured time
