@@ -51,6 +51,8 @@ core::Expected<TrainingLabelParams> labelParamsFromYaml(const YAML::Node& l,
                  : k == "p_dropout"          ? &p.p_dropout
                  : k == "dropout_fraction"   ? &p.dropout_fraction
                  : k == "route_rdp_m"        ? &p.route_rdp_m
+                 : k == "route_decimation_m" ? &p.route_decimation_m
+                 : k == "route_jitter_m"     ? &p.route_jitter_m
                                              : nullptr;
     if (dv == nullptr)
       return core::invalidArgument(origin + ": labels." + k + " is not a known key");

@@ -34,6 +34,13 @@ core::Status TrainingLabelParams::validate() const {
     return core::invalidArgument("labels.route_rdp_m = " + std::to_string(route_rdp_m) +
                                  " must be in (0, 10] m");
   }
+  if (!(route_decimation_m >= 0.0 && route_decimation_m <= 100.0) ||
+      !(route_jitter_m >= 0.0 && route_jitter_m <= 10.0)) {
+    return core::invalidArgument(
+        "labels.route_decimation_m = " + std::to_string(route_decimation_m) +
+        " must be in [0, 100] m and " +
+        "labels.route_jitter_m = " + std::to_string(route_jitter_m) + " in [0, 10] m");
+  }
   if (!(min_route_m >= 0.0) || !(shift_m >= 0.0) || !(rotation_noise_deg >= 0.0)) {
     return core::invalidArgument(
         "labels.min_route_m, shift_m and rotation_noise_deg "
@@ -208,6 +215,31 @@ GradientField routeTangentLabel(const core::Grid<std::uint8_t>& free, const Dijk
   return label;
 }
 
+// The route's shape noise (TrainingLabelParams::route_decimation_m, route_jitter_m) on its
+// metric points, in driving order. Draws nothing from `rng` when both are 0.
+std::vector<Eigen::Vector2d> shapeNoise(const std::vector<Eigen::Vector2d>& points,
+                                        const TrainingLabelParams& p, std::mt19937_64* rng) {
+  if (points.size() < 2 || (p.route_decimation_m <= 0.0 && p.route_jitter_m <= 0.0)) {
+    return points;
+  }
+  std::vector<Eigen::Vector2d> kept{points.front()};
+  if (p.route_decimation_m > 0.0) {
+    double since = 0.0;
+    for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+      since += (points[i] - points[i - 1]).norm();
+      if (since >= p.route_decimation_m) kept.push_back(points[i]), since = 0.0;
+    }
+    kept.push_back(points.back());
+  } else {
+    kept = points;
+  }
+  if (p.route_jitter_m > 0.0) {
+    std::normal_distribution<double> n(0.0, p.route_jitter_m);
+    for (Eigen::Vector2d& q : kept) q += Eigen::Vector2d(n(*rng), n(*rng));
+  }
+  return kept;
+}
+
 // Per-thread buffers kept between calls.
 struct Scratch {
   std::vector<std::int32_t> warp_src;
@@ -273,9 +305,11 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
     const Eigen::Vector2d shift_m((2.0 * u01(*rng) - 1.0) * p.shift_m,
                                   (2.0 * u01(*rng) - 1.0) * p.shift_m);
     const double rot = (2.0 * u01(*rng) - 1.0) * p.rotation_noise_deg * M_PI / 180.0;
-    for (const core::CellIndex& c : route_cells) {
-      const Eigen::Vector2d q = Eigen::Rotation2Dd(rot) * g.centreOf(c) + shift_m;
-      s.route.points.push_back(warp.forward(q));
+    std::vector<Eigen::Vector2d> clean;
+    clean.reserve(route_cells.size());
+    for (const core::CellIndex& c : route_cells) clean.push_back(g.centreOf(c));
+    for (const Eigen::Vector2d& c : shapeNoise(clean, p, rng)) {
+      s.route.points.push_back(warp.forward(Eigen::Rotation2Dd(rot) * c + shift_m));
     }
     // Label field towards the target frontier, its mask, then warped like everything else.
     GradientFieldOptions label_options;

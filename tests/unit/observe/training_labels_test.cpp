@@ -1,6 +1,7 @@
 // Training labels: frontiers, the synthetic route, the mask, augmentation and the sample files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -119,6 +120,60 @@ TEST(TrainingLabels, AnUnknownLabelFieldIsNamed) {
   ASSERT_TRUE(ok) << ok.status().message();
   EXPECT_EQ(ok->field, LabelField::kRouteTangent);
   EXPECT_FALSE(labelParamsFromYaml(YAML::Load("{route_rdp_m: -1}"), "t.yaml"));
+}
+
+// Route shape noise: decimation keeps the ends and vertices about route_decimation_m apart, all
+// on the clean route; jitter then moves each vertex off it by about route_jitter_m.
+TEST(TrainingLabels, RouteShapeNoiseDecimatesThenJittersTheRouteVertices) {
+  Crossroads x;
+  TrainingLabelParams p;
+  p.p_augment = 0.0;
+  p.shift_m = 0.0;
+  p.field = LabelField::kRouteTangent;
+  std::mt19937_64 clean_rng(5);
+  auto clean = makeTrainingSample(x.bev, x.free, x.blind, p, &clean_rng);
+  ASSERT_TRUE(clean.hasValue() && clean->has_route);
+  p.route_decimation_m = 15.0;
+  std::mt19937_64 rng(5);
+  auto decimated = makeTrainingSample(x.bev, x.free, x.blind, p, &rng);
+  ASSERT_TRUE(decimated.hasValue() && decimated->has_route);
+  const auto& a = clean->route.points;
+  const auto& b = decimated->route.points;
+  ASSERT_GE(b.size(), 3u);
+  EXPECT_LT(b.size(), a.size() / 10);
+  EXPECT_EQ(b.front(), a.front());
+  EXPECT_EQ(b.back(), a.back());
+  for (std::size_t i = 1; i + 1 < b.size(); ++i) {
+    EXPECT_GE((b[i] - b[i - 1]).norm(), 14.0) << i;
+    EXPECT_LE((b[i] - b[i - 1]).norm(), 16.5) << i;
+    EXPECT_NE(std::find(a.begin(), a.end(), b[i]), a.end()) << "vertex " << i << " is a route cell";
+  }
+  // The label does not see the noise: the same target with and without it.
+  EXPECT_EQ(decimated->target_angle.values(), clean->target_angle.values());
+  p.route_jitter_m = 0.8;
+  double sum_sq = 0.0;
+  std::size_t n = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::mt19937_64 r1(100 + trial), r2(100 + trial);
+    TrainingLabelParams q = p;
+    q.route_jitter_m = 0.0;
+    auto plain = makeTrainingSample(x.bev, x.free, x.blind, q, &r1);
+    auto jittered = makeTrainingSample(x.bev, x.free, x.blind, p, &r2);
+    ASSERT_TRUE(plain.hasValue() && jittered.hasValue());
+    if (!plain->has_route || plain->route.size() != jittered->route.size()) continue;
+    for (std::size_t i = 0; i < plain->route.size(); ++i) {
+      sum_sq += (jittered->route.points[i] - plain->route.points[i]).squaredNorm();
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 40u);
+  // Two axes of N(0, 0.8): the mean squared displacement is 2 * 0.64.
+  EXPECT_NEAR(sum_sq / static_cast<double>(n), 2 * 0.64, 0.4);
+  EXPECT_FALSE(labelParamsFromYaml(YAML::Load("{route_jitter_m: -0.1}"), "t.yaml"));
+  auto ok = labelParamsFromYaml(YAML::Load("{route_decimation_m: 15, route_jitter_m: 0.8}"), "t");
+  ASSERT_TRUE(ok) << ok.status().message();
+  EXPECT_EQ(ok->route_decimation_m, 15.0);
+  EXPECT_EQ(ok->route_jitter_m, 0.8);
 }
 
 TEST(TrainingLabels, AugmentationWarpsInverselyWithoutHoles) {

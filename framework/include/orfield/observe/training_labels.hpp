@@ -42,6 +42,11 @@ struct ORFIELD_API TrainingLabelParams {
   double dropout_fraction = 0.25;
   LabelField field = LabelField::kGradient;  // `field: gradient | route_tangent`
   double route_rdp_m = 1.0;                  // kRouteTangent: RDP tolerance of the clean route
+  // Route shape noise, as an OSM way is drawn (0: off, the paper): the route is kept only at
+  // vertices about route_decimation_m apart (plus its ends), then each vertex moves by
+  // N(0, route_jitter_m) per axis [m]. Applied before the shift and rotation.
+  double route_decimation_m = 0.0;
+  double route_jitter_m = 0.0;
   // The initial field of the sample is built as the observation builds it at inference (the
   // training config's `observation:` curve and distance settings, not keys of `labels:`).
   CurveParams curve;
