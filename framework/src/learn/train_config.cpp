@@ -80,9 +80,10 @@ Status readData(const YAML::Node& d, const std::filesystem::path& dir, TrainConf
 }
 
 Status readOptimiser(const YAML::Node& o, const std::filesystem::path& dir, TrainConfig* c) {
-  ORFIELD_RETURN_IF_ERROR(onlyKeys(o, "optimiser",
-                                   {"iterations", "batch_size", "lr", "head_lr", "weight_decay",
-                                    "poly_power", "grad_clip", "init_from"}));
+  ORFIELD_RETURN_IF_ERROR(
+      onlyKeys(o, "optimiser",
+               {"iterations", "batch_size", "lr", "head_lr", "weight_decay", "poly_power",
+                "grad_clip", "init_from", "ego_weight", "ego_radius_m"}));
   if (!o) return Status::ok();
   std::string init;
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "init_from", &init));
@@ -100,6 +101,8 @@ Status readOptimiser(const YAML::Node& o, const std::filesystem::path& dir, Trai
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "weight_decay", &c->weight_decay));
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "poly_power", &c->poly_power));
   ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "grad_clip", &c->grad_clip));
+  ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "ego_weight", &c->ego_weight));
+  ORFIELD_RETURN_IF_ERROR(readKey(o, "optimiser", "ego_radius_m", &c->ego_radius_m));
   return Status::ok();
 }
 
@@ -159,6 +162,8 @@ Status TrainConfig::validate() const {
   ORFIELD_RETURN_IF_ERROR(positive("optimiser.weight_decay", weight_decay, 0, 1.0));
   ORFIELD_RETURN_IF_ERROR(positive("optimiser.poly_power", poly_power, 0, 10));
   ORFIELD_RETURN_IF_ERROR(positive("optimiser.grad_clip", grad_clip, 1e-6, 1e6));
+  ORFIELD_RETURN_IF_ERROR(positive("optimiser.ego_weight", ego_weight, 1.0, 100.0));
+  ORFIELD_RETURN_IF_ERROR(positive("optimiser.ego_radius_m", ego_radius_m, 0.0, 1000.0));
   ORFIELD_RETURN_IF_ERROR(positive("run.threads", threads, 1, 64));
   ORFIELD_RETURN_IF_ERROR(positive("run.log_every", log_every, 1, 1e6));
   ORFIELD_RETURN_IF_ERROR(positive("run.validate_every", validate_every, 1, 1e8));

@@ -275,6 +275,11 @@ class Run {
                                       recipe);
     if (!val) return val.status().withContext("validation town " + c_.validation.name());
     validation_ = toBatches(*val, c_.network, c_.batch_size);
+    if (!c_.network.predictsTrajectory() && c_.ego_weight != 1.0 && c_.ego_radius_m > 0.0) {
+      const core::GridGeometry& g = c_.data.observation.bev.geometry;
+      std::vector<float> w = egoLossWeights(g, c_.ego_weight, c_.ego_radius_m);
+      loss_weight_ = torch::from_blob(w.data(), {1, 1, g.rows, g.cols}, torch::kFloat32).clone();
+    }
     identity_val_ = identityLoss(validation_, c_.network);
     say("validation set: " + std::to_string(val->size()) + " samples; loss of the input alone (" +
         (c_.network.predictsTrajectory() ? "following the OSM route window"
@@ -354,7 +359,8 @@ class Run {
       samples.push_back(std::move(*s));
     }
     wait_s_ += secondsSince(t0);
-    const Batch b = toBatch(samples, c_.network);
+    Batch b = toBatch(samples, c_.network);
+    if (loss_weight_.defined()) b.mask = b.mask * loss_weight_;
     lr_ = setPolyLr(*opt_, c_, it_);
     opt_->zero_grad();
     const torch::Tensor loss = taskLoss(model_.forward(b.input), b, c_.network);
@@ -441,6 +447,7 @@ class Run {
   std::vector<nlohmann::json> log_;
   long it_ = 0, samples_ = 0;
   double identity_val_ = 0.0, lr_ = 0.0;  // lr_: the backbone's, last step
+  torch::Tensor loss_weight_;  // [1, 1, H, W] egoLossWeights; undefined: every cell alike
   double wall_before_ = 0.0, window_loss_ = 0.0, wait_s_ = 0.0, last_loss_ = 0.0, last_val_ = -1;
   double best_val_ = -1;  // run.keep_best: the lowest validation loss so far, at best_it_
   long best_it_ = 0;
@@ -488,6 +495,19 @@ std::vector<double> overfit(const NetworkSpec& spec,
     opt->step();
   }
   return losses;
+}
+
+std::vector<float> egoLossWeights(const core::GridGeometry& geometry, double ego_weight,
+                                  double ego_radius_m) {
+  std::vector<float> w(geometry.cellCount(), 1.f);
+  for (int r = 0; r < geometry.rows; ++r) {
+    for (int c = 0; c < geometry.cols; ++c) {
+      if (geometry.centreOf({r, c}).norm() <= ego_radius_m) {
+        w[geometry.linearIndex({r, c})] = static_cast<float>(ego_weight);
+      }
+    }
+  }
+  return w;
 }
 
 double measureTrainingThroughput(const NetworkSpec& spec, int rows, int cols, int batch_size,

@@ -154,6 +154,34 @@ TEST_F(TrainConfigFile, AbsurdValuesAreRefused) {
   }
 }
 
+TEST_F(TrainConfigFile, TheEgoLossWeightIsReadAndABadOneIsNamed) {
+  const std::string data = "data: {towns: [" + town() + "], validation: {config: " +
+                           (kSource / "configs/sim/suburban.yaml").string() + ", seed: 902}}\n";
+  auto c = TrainConfig::fromFile(write(data + "optimiser: {ego_weight: 4, ego_radius_m: 20}\n"));
+  ASSERT_TRUE(c) << c.status().message();
+  EXPECT_EQ(c->ego_weight, 4.0);
+  EXPECT_EQ(c->ego_radius_m, 20.0);
+  auto bad = TrainConfig::fromFile(write(data + "optimiser: {ego_weight: 0.5}\n"));
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.status().message().find("optimiser.ego_weight"), std::string::npos)
+      << bad.status().message();
+}
+
+TEST(EgoLossWeights, CellsWithinTheRadiusOfTheEgoWeighMore) {
+  const auto g = orfield::core::GridGeometry::centred(0.16, 400, 400);
+  const std::vector<float> w = egoLossWeights(g, 4.0, 20.0);
+  ASSERT_EQ(w.size(), g.cellCount());
+  EXPECT_EQ(w[g.linearIndex(g.cellOf({0.1, 0.1}))], 4.f);
+  EXPECT_EQ(w[g.linearIndex(g.cellOf({19.0, -5.0}))], 4.f);
+  EXPECT_EQ(w[g.linearIndex(g.cellOf({21.0, 0.0}))], 1.f);
+  EXPECT_EQ(w[g.linearIndex(g.cellOf({-30.0, 30.0}))], 1.f);
+  std::size_t heavy = 0;
+  for (float v : w) heavy += v == 4.f;
+  // The disc of 20 m radius in cells of 0.16 m: pi 125^2, within a few per cent.
+  EXPECT_NEAR(static_cast<double>(heavy), M_PI * 125.0 * 125.0, 0.02 * M_PI * 125.0 * 125.0);
+  for (float v : egoLossWeights(g, 4.0, 0.0)) ASSERT_EQ(v, 1.f);
+}
+
 // A short real run on two 12-frame towns: stop after the first checkpoint, resume, finish.
 TEST_F(TrainConfigFile, StoppedRunResumesWithoutLosingOrRepeatingIterations) {
   const std::string sim = (kSource / "configs/sim/european.yaml").string();

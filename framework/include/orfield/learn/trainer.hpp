@@ -11,8 +11,10 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "orfield/core/expected.hpp"
+#include "orfield/core/grid.hpp"
 #include "orfield/export.hpp"
 #include "orfield/learn/model_card.hpp"
 #include "orfield/learn/network_spec.hpp"
@@ -35,6 +37,11 @@ struct ORFIELD_API TrainConfig {
   double weight_decay = 1e-4;
   double poly_power = 0.9;  // lr (1 - it / iterations)^power
   double grad_clip = 1.0;   // full-model L2 norm
+  // The training loss weighs the cells within ego_radius_m of the ego ego_weight times as much
+  // as the rest (the planners' circle; 1 / 0: every cell alike, the paper). The validation loss
+  // stays unweighted, so it compares across configs.
+  double ego_weight = 1.0;
+  double ego_radius_m = 0.0;
   // Warm start: the weights of a model.pt of the same network (a fresh optimiser and schedule);
   // "" = random initialisation. Ignored on --resume (the checkpoint holds the weights).
   std::filesystem::path init_from;
@@ -53,7 +60,8 @@ struct ORFIELD_API TrainConfig {
   // Sections: name, seed, network, data (towns, validation, validation_samples, pool_frames,
   // uses_per_frame, workers, full_scans, town_cache), observation, labels, trajectory
   // (mirror_probability, route_shift_m, route_rotate_deg, min_future_m), optimiser
-  // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip, init_from), run
+  // (iterations, batch_size, lr, head_lr, weight_decay, poly_power, grad_clip, init_from,
+  // ego_weight, ego_radius_m), run
   // (threads, log_every, validate_every, checkpoint_every, keep_best). Paths resolve against the
   // file's folder.
   static core::Expected<TrainConfig> fromFile(const std::filesystem::path& file);
@@ -88,6 +96,11 @@ ORFIELD_API core::Expected<TrainSummary> train(
 ORFIELD_API std::vector<double> overfit(const NetworkSpec& spec,
                                         const std::vector<observe::SampleTensors>& samples,
                                         int steps, double lr, std::uint64_t seed);
+
+// The per-cell weights of the training loss (TrainConfig::ego_weight, ego_radius_m), row-major
+// on `geometry`: ego_weight within ego_radius_m of the ego (the body-frame origin), 1 elsewhere.
+ORFIELD_API std::vector<float> egoLossWeights(const core::GridGeometry& geometry, double ego_weight,
+                                              double ego_radius_m);
 
 // Iterations per second of the optimiser alone on random tensors shaped like a batch (for the
 // benchmarks): returns samples per second.
