@@ -12,7 +12,7 @@
 
 #include "orfield/config/experiment.hpp"
 #include "orfield/log/logging.hpp"
-#include "orfield/pipeline/serve.hpp"
+#include "orfield/pipeline/runners/serve.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace {

@@ -51,8 +51,8 @@ add_library(orfield_fuzz_parsers STATIC
   ${_src}/observe/initial_field.cpp
   ${_src}/observe/observer.cpp
   ${_src}/observe/route_window.cpp
-  ${_src}/pipeline/drive_settings.cpp
-  ${_src}/pipeline/evaluation_settings.cpp
+  ${_src}/pipeline/settings/drive_settings.cpp
+  ${_src}/pipeline/settings/evaluation_settings.cpp
   ${_src}/plugin/build_fingerprint.cpp
   ${_src}/plugin/plugin_host.cpp
   ${_src}/plugin/plugin_kind.cpp)

@@ -4,8 +4,8 @@
 
 #include "command.hpp"
 #include "orfield/config/experiment.hpp"
-#include "orfield/pipeline/ablation.hpp"
-#include "orfield/pipeline/run_folder.hpp"
+#include "orfield/pipeline/records/run_folder.hpp"
+#include "orfield/pipeline/runners/ablation.hpp"
 
 namespace orfield::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/learn/trainer.hpp"
-#include "orfield/pipeline/experiment_check.hpp"
+#include "orfield/pipeline/tools/experiment_check.hpp"
 #include "orfield/sim/sim_config.hpp"
 
 namespace orfield::cli {

@@ -6,7 +6,7 @@
 #include "command.hpp"
 #include "orfield/observe/dataset_builder.hpp"
 #include "orfield/observe/dataset_shard.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
 
 namespace orfield::cli {
 namespace {

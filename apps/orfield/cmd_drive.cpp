@@ -1,12 +1,12 @@
 // `orfield drive`: the closed-loop online test. Every method of the experiment drives every
-// scene of its `drive:` section from each starting position (pipeline/drive.hpp); records,
+// scene of its `drive:` section from each starting position (pipeline/runners/drive.hpp); records,
 // Coverage(r) curves, maps and the summary go to the run folder.
 #include <iostream>
 
 #include "command.hpp"
 #include "orfield/config/experiment.hpp"
-#include "orfield/pipeline/drive.hpp"
-#include "orfield/pipeline/run_folder.hpp"
+#include "orfield/pipeline/records/run_folder.hpp"
+#include "orfield/pipeline/runners/drive.hpp"
 
 namespace orfield::cli {
 namespace {

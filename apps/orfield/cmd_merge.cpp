@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "orfield/pipeline/drive.hpp"
-#include "orfield/pipeline/merge.hpp"
+#include "orfield/pipeline/runners/drive.hpp"
+#include "orfield/pipeline/runners/merge.hpp"
 
 namespace orfield::cli {
 namespace {

@@ -1,5 +1,5 @@
 // `orfield plugins list|info|check`: what the plugin host finds, one plugin's schema and
-// defaults, and the conformance checks (pipeline/plugin_check.hpp) run on one plugin.
+// defaults, and the conformance checks (pipeline/tools/plugin_check.hpp) run on one plugin.
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -8,7 +8,7 @@
 
 #include "command.hpp"
 #include "orfield/config/yaml_util.hpp"
-#include "orfield/pipeline/plugin_check.hpp"
+#include "orfield/pipeline/tools/plugin_check.hpp"
 
 namespace orfield::cli {
 namespace {

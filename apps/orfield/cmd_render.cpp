@@ -1,5 +1,5 @@
-// `orfield render`: panels of one frame of a recorded sequence (pipeline/render_frame.hpp): the
-// BEV, the free space and every configured field source, each with its title (sequence, frame,
+// `orfield render`: panels of one frame of a recorded sequence (pipeline/reports/render_frame.hpp):
+// the BEV, the free space and every configured field source, each with its title (sequence, frame,
 // what), legend, direction key and scale bar.
 #include <iomanip>
 #include <iostream>
@@ -9,7 +9,7 @@
 #include "orfield/eval/category.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/sequence_frame.hpp"
-#include "orfield/pipeline/render_frame.hpp"
+#include "orfield/pipeline/reports/render_frame.hpp"
 
 namespace orfield::cli {
 namespace {

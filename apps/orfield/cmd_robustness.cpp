@@ -6,9 +6,9 @@
 
 #include "command.hpp"
 #include "orfield/config/experiment.hpp"
-#include "orfield/pipeline/ablation.hpp"
-#include "orfield/pipeline/robustness.hpp"
-#include "orfield/pipeline/run_folder.hpp"
+#include "orfield/pipeline/records/run_folder.hpp"
+#include "orfield/pipeline/runners/ablation.hpp"
+#include "orfield/pipeline/runners/robustness.hpp"
 
 namespace orfield::cli {
 namespace {

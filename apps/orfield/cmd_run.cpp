@@ -4,8 +4,8 @@
 
 #include "command.hpp"
 #include "orfield/config/experiment.hpp"
-#include "orfield/pipeline/dry_run.hpp"
-#include "orfield/pipeline/run_folder.hpp"
+#include "orfield/pipeline/records/run_folder.hpp"
+#include "orfield/pipeline/tools/dry_run.hpp"
 
 namespace orfield::cli {
 namespace {

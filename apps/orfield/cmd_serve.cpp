@@ -1,6 +1,7 @@
-// `orfield serve`: the online loop of one method on the experiment's driver (pipeline/serve.hpp:
-// the contract with the driver, the watchdog, the record). SIGINT / SIGTERM end it with a final
-// stop and exit 130; a second signal exits 130 at once (a planner that does not return).
+// `orfield serve`: the online loop of one method on the experiment's driver
+// (pipeline/runners/serve.hpp: the contract with the driver, the watchdog, the record). SIGINT /
+// SIGTERM end it with a final stop and exit 130; a second signal exits 130 at once (a planner that
+// does not return).
 #include <unistd.h>
 
 #include <atomic>
@@ -9,8 +10,8 @@
 
 #include "command.hpp"
 #include "orfield/config/experiment.hpp"
-#include "orfield/pipeline/run_folder.hpp"
-#include "orfield/pipeline/serve.hpp"
+#include "orfield/pipeline/records/run_folder.hpp"
+#include "orfield/pipeline/runners/serve.hpp"
 
 namespace orfield::cli {
 namespace {

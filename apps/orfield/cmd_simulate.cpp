@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
 #include "orfield/sim/recorder.hpp"
 
 namespace orfield::cli {

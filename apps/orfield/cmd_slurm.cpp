@@ -1,10 +1,10 @@
 // `orfield slurm`: a sharded `orfield ablate` or `orfield drive` as a Slurm job array plus a
-// dependent merge job (the scripts come from pipeline/slurm_jobs.hpp).
+// dependent merge job (the scripts come from pipeline/tools/slurm_jobs.hpp).
 #include <iostream>
 
 #include "command.hpp"
 #include "orfield/config/experiment.hpp"
-#include "orfield/pipeline/slurm_jobs.hpp"
+#include "orfield/pipeline/tools/slurm_jobs.hpp"
 
 namespace orfield::cli {
 namespace {

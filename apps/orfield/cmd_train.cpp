@@ -7,7 +7,7 @@
 
 #include "command.hpp"
 #include "orfield/learn/trainer.hpp"
-#include "orfield/pipeline/run_folder.hpp"
+#include "orfield/pipeline/records/run_folder.hpp"
 
 namespace orfield::cli {
 namespace {

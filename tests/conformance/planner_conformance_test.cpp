@@ -10,7 +10,7 @@
 #include "conformance_util.hpp"
 #include "orfield/observe/curve.hpp"
 #include "orfield/observe/initial_field.hpp"
-#include "orfield/pipeline/plugin_check.hpp"
+#include "orfield/pipeline/tools/plugin_check.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/synthetic_fields.hpp"
 
@@ -186,8 +186,8 @@ TEST_P(PlannerConformance, TheTimeBudgetIsRespected) {
   const double ms = pipeline::budgetMs(
       [&] { status = planner->plan(requestFor(s, pipeline::kPlannerBudgetMs), &result); });
   ASSERT_TRUE(status.isOk()) << status.toString();
-  // The slack of `orfield plugins check` (pipeline/plugin_check.hpp): budgets are checked between
-  // candidates / iterations, not inside them.
+  // The slack of `orfield plugins check` (pipeline/tools/plugin_check.hpp): budgets are checked
+  // between candidates / iterations, not inside them.
   EXPECT_LT(ms, pipeline::kPlannerBudgetMs + pipeline::kPlannerBudgetSlackMs);
   EXPECT_FALSE(result.path.empty()) << "anytime: a best-effort path when time runs out";
 }

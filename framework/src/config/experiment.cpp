@@ -8,8 +8,8 @@
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/log/logging.hpp"
 #include "orfield/observe/observer.hpp"
-#include "orfield/pipeline/drive_settings.hpp"
-#include "orfield/pipeline/evaluation_settings.hpp"
+#include "orfield/pipeline/settings/drive_settings.hpp"
+#include "orfield/pipeline/settings/evaluation_settings.hpp"
 
 namespace fs = std::filesystem;
 using orfield::core::Expected;

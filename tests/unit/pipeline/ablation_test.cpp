@@ -1,7 +1,7 @@
 // The ablation runner end to end on a small simulated town: rows per frame and pair, resuming a
 // killed run without lost or duplicated rows, shards merged back into the single run, and the
 // bad inputs (no ground truth, a failing pair, unknown --only names).
-#include "orfield/pipeline/ablation.hpp"
+#include "orfield/pipeline/runners/ablation.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -15,10 +15,10 @@
 #include "experiment_run_fixture.hpp"
 #include "orfield/io/kitti_scan.hpp"
 #include "orfield/io/kitti_sequence.hpp"
-#include "orfield/pipeline/folder_lock.hpp"
-#include "orfield/pipeline/merge.hpp"
-#include "orfield/pipeline/result_record.hpp"
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/runners/merge.hpp"
 
 namespace orfield::pipeline {
 namespace {

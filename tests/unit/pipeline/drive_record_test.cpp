@@ -2,7 +2,7 @@
 // their breaks, events), the files hold no NaN, a malformed line is a parse error naming what is
 // wrong, the CSV row has the header's columns and a quoted message, and reading back sorts by
 // (pair, scene, start), drops duplicates and counts partial lines.
-#include "orfield/pipeline/drive_record.hpp"
+#include "orfield/pipeline/records/drive_record.hpp"
 
 #include <gtest/gtest.h>
 

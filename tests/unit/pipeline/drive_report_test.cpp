@@ -2,7 +2,7 @@
 // drive): the pictures exist and decode at the expected size with the methods' colours, the
 // town raster shows under the map, summary.md holds the hand-computed means, cause totals and
 // cycle statistics, and the failed drive is listed with its message.
-#include "orfield/pipeline/drive_report.hpp"
+#include "orfield/pipeline/reports/drive_report.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "orfield/pipeline/run_viz.hpp"
+#include "orfield/pipeline/reports/run_viz.hpp"
 
 namespace orfield::pipeline {
 namespace {

@@ -1,14 +1,14 @@
 // `orfield drive` end to end on a tiny town: one record per method x scene x start with the
 // report files, a killed run resumed with no lost or duplicated drives, shards merged into the
 // single run, and a planner that always fails costs interventions, not the run.
-#include "orfield/pipeline/drive.hpp"
+#include "orfield/pipeline/runners/drive.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "experiment_run_fixture.hpp"
-#include "orfield/pipeline/drive_record.hpp"
+#include "orfield/pipeline/records/drive_record.hpp"
 
 namespace orfield::pipeline {
 namespace {

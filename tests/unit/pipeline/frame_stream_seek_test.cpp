@@ -7,7 +7,7 @@
 #include <set>
 
 #include "orfield/log/logging.hpp"
-#include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
 #include "orfield/plugin/frame_access.hpp"
 
 namespace orfield::pipeline {

@@ -2,7 +2,7 @@
 // stream records it and goes on, however many there are), a driver that fails without advancing
 // stops the stream after ten failures in a row (issue 16 item 4); readOne (serve's read) hands
 // back every call's outcome with the same count in a row, and a driver's exception is a failure.
-#include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
 
 #include <gtest/gtest.h>
 

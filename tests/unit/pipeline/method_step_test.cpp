@@ -1,7 +1,7 @@
-// The method step (pipeline/method_step.hpp) against a scripted planner: every failure kind has
-// its one status word and names its stage, the planner gets the pair's field, budget, seed and
+// The method step (pipeline/stages/method_step.hpp) against a scripted planner: every failure kind
+// has its one status word and names its stage, the planner gets the pair's field, budget, seed and
 // state slot, and a path becomes a trajectory with one stamp per pose and the path's headings.
-#include "orfield/pipeline/method_step.hpp"
+#include "orfield/pipeline/stages/method_step.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // the key that fits it (the field hue wheel for fields, the forward arrow otherwise). A field
 // that fails is listed with its error and gets no picture; an observation without free space
 // gets no mask pictures; a folder that cannot be created is an error naming it.
-#include "orfield/pipeline/render_frame.hpp"
+#include "orfield/pipeline/reports/render_frame.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,7 +13,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "orfield/pipeline/synthetic_scene.hpp"
+#include "orfield/pipeline/tools/synthetic_scene.hpp"
 #include "orfield/plugin/field_source.hpp"
 
 namespace orfield::pipeline {

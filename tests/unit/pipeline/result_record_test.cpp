@@ -1,5 +1,5 @@
 // results.csv rows: one line per record whatever its message holds, with the header's columns.
-#include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // [0, 1], the unrotated route planning mostly on the road, the pictures; and the bad inputs
 // (no free space, a frame past the end, a bad step); an unreadable scan before the analysed frame
 // is recorded, not fatal, and the analysed frame unreadable gives read_failed rows.
-#include "orfield/pipeline/robustness.hpp"
+#include "orfield/pipeline/runners/robustness.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

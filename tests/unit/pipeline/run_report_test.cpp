@@ -2,7 +2,7 @@
 // tables; the report shows every picture of viz/ by a relative path that exists in the folder
 // (fused first); writeSummaries writes it; and the category table has a row for every manoeuvre
 // category, with 0 frames where the run has none.
-#include "orfield/pipeline/run_report.hpp"
+#include "orfield/pipeline/reports/run_report.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <regex>
 #include <sstream>
 
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
 
 namespace orfield::pipeline {
 namespace {

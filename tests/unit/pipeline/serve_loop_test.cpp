@@ -5,7 +5,7 @@
 // with the reason; a stop request ends it with a final stop; index gaps are dropped scans.
 // Deadlines are generous next to the fake work (a fast cycle does nothing, a slow one sleeps
 // 1.5 s against a 100 ms deadline), so a busy machine cannot change the outcome.
-#include "orfield/pipeline/serve_loop.hpp"
+#include "orfield/pipeline/runners/serve_loop.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // and the summary written; a planner that always fails stops the car every cycle without ending
 // serve; a config with two methods needs --method, an unknown method and a missing driver are
 // errors that say so, and a folder that holds an earlier serve.jsonl is refused.
-#include "orfield/pipeline/serve.hpp"
+#include "orfield/pipeline/runners/serve.hpp"
 
 #include <gtest/gtest.h>
 

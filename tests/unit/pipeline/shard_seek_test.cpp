@@ -10,8 +10,8 @@
 #include <set>
 
 #include "experiment_run_fixture.hpp"
-#include "orfield/pipeline/ablation.hpp"
-#include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
+#include "orfield/pipeline/runners/ablation.hpp"
 #include "orfield/sim/recorder.hpp"
 
 namespace orfield::pipeline {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "orfield/pipeline/plugin_check.hpp"
+#include "orfield/pipeline/tools/plugin_check.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/field_filters.hpp"
 #include "orfield/plan/glibc_rand.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "orfield/pipeline/plugin_check.hpp"
+#include "orfield/pipeline/tools/plugin_check.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/field_rrt_star.hpp"
 #include "orfield/plan/synthetic_fields.hpp"

@@ -2,7 +2,7 @@
 // scaling on both axes): the view that fits an extent, anti-aliased polylines (solid or dashed;
 // a non-finite point breaks the line), crosses and arrows, a legend box and a scale bar in
 // metres. The trajectory picture (eval/trajectory_picture.hpp) and the drive report
-// (pipeline/drive_report.hpp) draw with it. Colours are RGB.
+// (pipeline/reports/drive_report.hpp) draw with it. Colours are RGB.
 #pragma once
 
 #include <Eigen/Core>

@@ -3,8 +3,8 @@
 // lines over it stand out, the tree (white) or the candidates (light grey), the chosen path
 // (outlined in black) and the start pose (a yellow arrow), drawn in the grid's image convention
 // (forward up, left on the left; `scale` pixels per cell). The run's panels
-// (pipeline/run_viz.hpp) add the route window, the ground truth, the free-space edge, a title and
-// a key (eval/panel_picture.hpp).
+// (pipeline/reports/run_viz.hpp) add the route window, the ground truth, the free-space edge, a
+// title and a key (eval/panel_picture.hpp).
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/config_hash.hpp"
+#include "orfield/pipeline/records/config_hash.hpp"
 
 #include <algorithm>
 #include <charconv>

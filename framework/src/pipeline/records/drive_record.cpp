@@ -1,6 +1,6 @@
 // drive.jsonl and drive.csv of `orfield drive`. Non-finite numbers are written as JSON null (a
 // NaN in a trajectory breaks the polyline) and read back as NaN, so the files are valid JSON.
-#include "orfield/pipeline/drive_record.hpp"
+#include "orfield/pipeline/records/drive_record.hpp"
 
 #include <algorithm>
 #include <cmath>

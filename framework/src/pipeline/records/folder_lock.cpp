@@ -1,4 +1,4 @@
-#include "orfield/pipeline/folder_lock.hpp"
+#include "orfield/pipeline/records/folder_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

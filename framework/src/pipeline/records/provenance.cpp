@@ -1,4 +1,4 @@
-#include "orfield/pipeline/provenance.hpp"
+#include "orfield/pipeline/records/provenance.hpp"
 
 #include <algorithm>
 #include <array>

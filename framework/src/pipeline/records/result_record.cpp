@@ -1,4 +1,4 @@
-#include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
 
 #include <algorithm>
 #include <cmath>

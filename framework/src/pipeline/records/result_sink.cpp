@@ -1,8 +1,8 @@
-#include "orfield/pipeline/result_sink.hpp"
+#include "orfield/pipeline/records/result_sink.hpp"
 
 #include <map>
 
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
 
 namespace fs = std::filesystem;
 

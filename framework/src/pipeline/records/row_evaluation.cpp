@@ -1,7 +1,7 @@
-#include "orfield/pipeline/row_evaluation.hpp"
+#include "orfield/pipeline/records/row_evaluation.hpp"
 
 #include <vector>
-#include "elapsed.hpp"
+#include "../stages/elapsed.hpp"
 
 namespace orfield::pipeline {
 

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/run_folder.hpp"
+#include "orfield/pipeline/records/run_folder.hpp"
 
 #include <ctime>
 

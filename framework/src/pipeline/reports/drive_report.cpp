@@ -1,6 +1,6 @@
 // The drive report: pictures with the map canvas (eval/map_canvas.hpp) and, for the Coverage(r)
 // plot's axes, OpenCV directly; summary.md as text.
-#include "orfield/pipeline/drive_report.hpp"
+#include "orfield/pipeline/reports/drive_report.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,7 +16,7 @@
 #include "orfield/eval/map_canvas.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/picture.hpp"
-#include "orfield/pipeline/run_viz.hpp"
+#include "orfield/pipeline/reports/run_viz.hpp"
 
 namespace orfield::pipeline {
 namespace {

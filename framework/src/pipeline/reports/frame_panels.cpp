@@ -1,4 +1,4 @@
-#include "orfield/pipeline/frame_panels.hpp"
+#include "orfield/pipeline/reports/frame_panels.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/render_frame.hpp"
+#include "orfield/pipeline/reports/render_frame.hpp"
 
 #include <chrono>
 

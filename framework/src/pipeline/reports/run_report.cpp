@@ -1,11 +1,11 @@
-#include "orfield/pipeline/run_report.hpp"
+#include "orfield/pipeline/reports/run_report.hpp"
 
 #include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include "../io/markup_escape.hpp"
+#include "../../io/markup_escape.hpp"
 #include "orfield/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;

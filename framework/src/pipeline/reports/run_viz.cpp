@@ -1,4 +1,4 @@
-#include "orfield/pipeline/run_viz.hpp"
+#include "orfield/pipeline/reports/run_viz.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -15,7 +15,7 @@
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/picture.hpp"
 #include "orfield/observe/picture_palette.hpp"
-#include "orfield/pipeline/frame_panels.hpp"
+#include "orfield/pipeline/reports/frame_panels.hpp"
 #include "orfield/plan/plan_picture.hpp"
 
 namespace fs = std::filesystem;

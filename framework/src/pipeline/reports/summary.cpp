@@ -1,4 +1,4 @@
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/eval/category.hpp"
 #include "orfield/io/atomic_file.hpp"
-#include "orfield/pipeline/run_report.hpp"
+#include "orfield/pipeline/reports/run_report.hpp"
 
 namespace orfield::pipeline {
 namespace {

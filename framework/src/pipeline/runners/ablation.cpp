@@ -1,4 +1,4 @@
-#include "orfield/pipeline/ablation.hpp"
+#include "orfield/pipeline/runners/ablation.hpp"
 
 #include <cstdio>
 #include <set>
@@ -8,18 +8,18 @@
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/route_fit.hpp"
 #include "orfield/observe/scan_history.hpp"
-#include "orfield/pipeline/frame_stages.hpp"
-#include "orfield/pipeline/frame_stream.hpp"
-#include "orfield/pipeline/method_step.hpp"
-#include "orfield/pipeline/progress.hpp"
-#include "orfield/pipeline/result_sink.hpp"
-#include "orfield/pipeline/row_evaluation.hpp"
-#include "orfield/pipeline/run_setup.hpp"
-#include "orfield/pipeline/run_viz.hpp"
-#include "orfield/pipeline/sequence_alignment.hpp"
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/records/result_sink.hpp"
+#include "orfield/pipeline/records/row_evaluation.hpp"
+#include "orfield/pipeline/reports/run_viz.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/runners/progress.hpp"
+#include "orfield/pipeline/stages/frame_stages.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
+#include "orfield/pipeline/stages/method_step.hpp"
+#include "orfield/pipeline/stages/run_setup.hpp"
+#include "orfield/pipeline/stages/sequence_alignment.hpp"
 
-#include "elapsed.hpp"
+#include "../stages/elapsed.hpp"
 
 namespace fs = std::filesystem;
 

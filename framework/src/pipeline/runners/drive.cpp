@@ -1,4 +1,4 @@
-#include "orfield/pipeline/drive.hpp"
+#include "orfield/pipeline/runners/drive.hpp"
 
 #include <algorithm>
 #include <any>
@@ -13,19 +13,19 @@
 #include "orfield/eval/coverage.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
-#include "orfield/pipeline/drive_record.hpp"
-#include "orfield/pipeline/drive_report.hpp"
-#include "orfield/pipeline/drive_settings.hpp"
-#include "orfield/pipeline/folder_lock.hpp"
-#include "orfield/pipeline/frame_stages.hpp"
-#include "orfield/pipeline/frame_stream.hpp"
-#include "orfield/pipeline/method_step.hpp"
-#include "orfield/pipeline/progress.hpp"
-#include "orfield/pipeline/run_setup.hpp"
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/records/drive_record.hpp"
+#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/reports/drive_report.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/runners/progress.hpp"
+#include "orfield/pipeline/settings/drive_settings.hpp"
+#include "orfield/pipeline/stages/frame_stages.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
+#include "orfield/pipeline/stages/method_step.hpp"
+#include "orfield/pipeline/stages/run_setup.hpp"
 #include "orfield/sim/sim_config.hpp"
 
-#include "elapsed.hpp"
+#include "../stages/elapsed.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,13 +1,13 @@
-#include "orfield/pipeline/merge.hpp"
+#include "orfield/pipeline/runners/merge.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include "orfield/config/yaml_util.hpp"
-#include "orfield/pipeline/evaluation_settings.hpp"
-#include "orfield/pipeline/folder_lock.hpp"
-#include "orfield/pipeline/result_record.hpp"
-#include "orfield/pipeline/run_viz.hpp"
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
+#include "orfield/pipeline/reports/run_viz.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/settings/evaluation_settings.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/progress.hpp"
+#include "orfield/pipeline/runners/progress.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/robustness.hpp"
+#include "orfield/pipeline/runners/robustness.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,11 @@
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/picture.hpp"
-#include "orfield/pipeline/frame_stages.hpp"
-#include "orfield/pipeline/frame_stream.hpp"
-#include "orfield/pipeline/method_step.hpp"
-#include "orfield/pipeline/run_setup.hpp"
-#include "orfield/pipeline/run_viz.hpp"
+#include "orfield/pipeline/reports/run_viz.hpp"
+#include "orfield/pipeline/stages/frame_stages.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
+#include "orfield/pipeline/stages/method_step.hpp"
+#include "orfield/pipeline/stages/run_setup.hpp"
 #include "orfield/plugin/planner.hpp"
 
 namespace fs = std::filesystem;

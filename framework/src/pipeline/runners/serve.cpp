@@ -1,18 +1,18 @@
 // runServe: the experiment's setup for one method (RunSetup, its PluginSet), the driver, the
 // cycle compute (Observer, computeFields and the method step runMethod: the stages of `ablate`,
 // `robustness` and `drive`), the ServeLoop and the run folder's record.
-#include "orfield/pipeline/serve.hpp"
+#include "orfield/pipeline/runners/serve.hpp"
 
 #include <any>
 #include <fstream>
 
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
-#include "orfield/pipeline/folder_lock.hpp"
-#include "orfield/pipeline/frame_stages.hpp"
-#include "orfield/pipeline/method_step.hpp"
-#include "orfield/pipeline/run_setup.hpp"
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/stages/frame_stages.hpp"
+#include "orfield/pipeline/stages/method_step.hpp"
+#include "orfield/pipeline/stages/run_setup.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,16 +1,16 @@
-// The serve loop's cycles (pipeline/serve.hpp states the contract). One thread (the caller of
-// run()) makes every driver call; the compute of each frame runs on the ServeWorker.
-#include "orfield/pipeline/serve_loop.hpp"
+// The serve loop's cycles (pipeline/runners/serve.hpp states the contract). One thread (the caller
+// of run()) makes every driver call; the compute of each frame runs on the ServeWorker.
+#include "orfield/pipeline/runners/serve_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <vector>
 
-#include "orfield/pipeline/frame_stream.hpp"
-#include "orfield/pipeline/method_step.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
+#include "orfield/pipeline/stages/method_step.hpp"
 
-#include "elapsed.hpp"
+#include "../stages/elapsed.hpp"
 #include "serve_worker.hpp"
 
 namespace orfield::pipeline {
@@ -306,7 +306,7 @@ struct ServeLoop::Impl {
 
   // One next() call (through the FrameStream) and what it leads to; false when the loop ends.
   // A frame the driver named and skipped is a failed cycle that resets the count in a row, as
-  // in every runner (pipeline/frame_stream.hpp).
+  // in every runner (pipeline/stages/frame_stream.hpp).
   bool step() {
     if (params.max_cycles > 0 && cycles >= params.max_cycles) {
       finish(ServeEnd::kMaxCycles, "cycle limit reached (" + std::to_string(cycles) + ")");

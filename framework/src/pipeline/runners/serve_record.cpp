@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "orfield/pipeline/serve_loop.hpp"
+#include "orfield/pipeline/runners/serve_loop.hpp"
 
 namespace orfield::pipeline {
 namespace {

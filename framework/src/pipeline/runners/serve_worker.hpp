@@ -10,9 +10,9 @@
 #include <mutex>
 #include <thread>
 
-#include "orfield/pipeline/serve_loop.hpp"
+#include "orfield/pipeline/runners/serve_loop.hpp"
 
-#include "elapsed.hpp"
+#include "../stages/elapsed.hpp"
 
 namespace orfield::pipeline {
 

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/drive_settings.hpp"
+#include "orfield/pipeline/settings/drive_settings.hpp"
 
 #include <cmath>
 #include <set>

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/evaluation_settings.hpp"
+#include "orfield/pipeline/settings/evaluation_settings.hpp"
 
 #include "orfield/eval/fusion.hpp"
 

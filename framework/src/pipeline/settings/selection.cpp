@@ -1,4 +1,4 @@
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
 
 #include <set>
 #include <stdexcept>

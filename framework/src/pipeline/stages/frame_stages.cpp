@@ -1,4 +1,4 @@
-#include "orfield/pipeline/frame_stages.hpp"
+#include "orfield/pipeline/stages/frame_stages.hpp"
 
 #include "elapsed.hpp"
 

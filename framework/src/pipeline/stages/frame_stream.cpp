@@ -1,4 +1,4 @@
-#include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
 
 #include <algorithm>
 #include <exception>

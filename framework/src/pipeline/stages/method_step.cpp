@@ -1,4 +1,4 @@
-#include "orfield/pipeline/method_step.hpp"
+#include "orfield/pipeline/stages/method_step.hpp"
 
 #include <cmath>
 

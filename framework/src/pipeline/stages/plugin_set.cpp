@@ -1,4 +1,4 @@
-#include "orfield/pipeline/plugin_set.hpp"
+#include "orfield/pipeline/stages/plugin_set.hpp"
 
 #include <algorithm>
 

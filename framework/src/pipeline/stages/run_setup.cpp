@@ -1,4 +1,4 @@
-#include "orfield/pipeline/run_setup.hpp"
+#include "orfield/pipeline/stages/run_setup.hpp"
 
 namespace orfield::pipeline {
 

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/sequence_alignment.hpp"
+#include "orfield/pipeline/stages/sequence_alignment.hpp"
 
 #include <cstdint>
 #include <memory>

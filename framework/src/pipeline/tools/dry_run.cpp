@@ -1,14 +1,14 @@
-#include "orfield/pipeline/dry_run.hpp"
+#include "orfield/pipeline/tools/dry_run.hpp"
 
 #include <algorithm>
 #include <sstream>
 
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
-#include "orfield/pipeline/evaluation_settings.hpp"
-#include "orfield/pipeline/experiment_check.hpp"
-#include "orfield/pipeline/frame_stages.hpp"
-#include "orfield/pipeline/synthetic_scene.hpp"
+#include "orfield/pipeline/settings/evaluation_settings.hpp"
+#include "orfield/pipeline/stages/frame_stages.hpp"
+#include "orfield/pipeline/tools/experiment_check.hpp"
+#include "orfield/pipeline/tools/synthetic_scene.hpp"
 
 namespace orfield::pipeline {
 namespace {

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/experiment_check.hpp"
+#include "orfield/pipeline/tools/experiment_check.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,10 +1,10 @@
-#include "orfield/pipeline/plugin_check.hpp"
+#include "orfield/pipeline/tools/plugin_check.hpp"
 
 #include <cmath>
 #include <limits>
 
 #include "orfield/config/yaml_util.hpp"
-#include "orfield/pipeline/synthetic_scene.hpp"
+#include "orfield/pipeline/tools/synthetic_scene.hpp"
 #include "orfield/plan/field_energy.hpp"
 #include "orfield/plan/synthetic_fields.hpp"
 #include "orfield/plugin/driver.hpp"

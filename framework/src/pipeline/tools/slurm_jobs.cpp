@@ -1,4 +1,4 @@
-#include "orfield/pipeline/slurm_jobs.hpp"
+#include "orfield/pipeline/tools/slurm_jobs.hpp"
 
 #include <poll.h>
 #include <spawn.h>

@@ -1,4 +1,4 @@
-#include "orfield/pipeline/synthetic_scene.hpp"
+#include "orfield/pipeline/tools/synthetic_scene.hpp"
 
 #include <algorithm>
 #include <cmath>

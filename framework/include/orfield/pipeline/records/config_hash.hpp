@@ -15,7 +15,7 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
 
 namespace orfield::pipeline {
 

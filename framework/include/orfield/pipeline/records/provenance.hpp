@@ -12,8 +12,8 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/plugin_set.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
+#include "orfield/pipeline/stages/plugin_set.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace orfield::pipeline {

@@ -38,7 +38,7 @@ struct ORFIELD_API ResultRecord {
   std::int64_t frame = 0;
   int pair = 0;  // index of the pair in the ablation (the row order inside a frame)
   std::string field, planner, category;
-  std::string status;   // the method step's status (pipeline/method_step.hpp): an ok step as
+  std::string status;   // the method step's status (pipeline/stages/method_step.hpp): an ok step as
                         // its PlanStatus name, else read_failed / observe_failed / field_failed /
                         // plan_failed / empty_path (`failed`: plan_failed in older folders)
   std::string message;  // the Status or the planner's note

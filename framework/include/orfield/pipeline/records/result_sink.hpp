@@ -19,10 +19,10 @@
 #include "orfield/core/expected.hpp"
 #include "orfield/eval/metrics.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/config_hash.hpp"
-#include "orfield/pipeline/folder_lock.hpp"
-#include "orfield/pipeline/result_record.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/records/config_hash.hpp"
+#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
 
 namespace orfield::pipeline {
 

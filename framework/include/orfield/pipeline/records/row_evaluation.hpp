@@ -10,7 +10,7 @@
 #include "orfield/eval/ground_truth.hpp"
 #include "orfield/eval/metrics.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
 
 namespace orfield::pipeline {
 

@@ -1,6 +1,6 @@
 // Drive report: the pictures and the summary of an `orfield drive` run, from its records
-// (pipeline/drive_record.hpp). Per scene, coverage_<scene>.png: Coverage(r) for r = 2 to 5 m,
-// one curve per method, the mean over the scene's drives that ran (the paper's plot); and
+// (pipeline/records/drive_record.hpp). Per scene, coverage_<scene>.png: Coverage(r) for r = 2 to 5
+// m, one curve per method, the mean over the scene's drives that ran (the paper's plot); and
 // map_<scene>.png: the town's ground (or a plain background), the OSM route (dashed red), the
 // reference (white), each method's trajectory of the scene's first start with its interventions
 // (crosses) and the start pose (arrow), a legend and a scale bar. summary.md: the mode, per scene
@@ -19,7 +19,7 @@
 
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/drive_record.hpp"
+#include "orfield/pipeline/records/drive_record.hpp"
 
 namespace orfield::pipeline {
 

@@ -15,7 +15,7 @@
 #include "orfield/core/observation.hpp"
 #include "orfield/export.hpp"
 #include "orfield/observe/field_set.hpp"
-#include "orfield/pipeline/frame_panels.hpp"
+#include "orfield/pipeline/reports/frame_panels.hpp"
 
 namespace orfield::pipeline {
 

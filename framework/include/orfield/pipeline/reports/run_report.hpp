@@ -2,7 +2,8 @@
 // summary.md and timing.md (converted to HTML), then every picture of viz/ (the fused
 // trajectories first, then the panels grouped by sequence and frame), each linked to its file,
 // and it refers only to files inside the folder by relative paths, so it opens from the folder
-// with a browser and no server (file://). Written with the summaries (pipeline/summary.hpp).
+// with a browser and no server (file://). Written with the summaries
+// (pipeline/reports/summary.hpp).
 #pragma once
 
 #include <filesystem>

@@ -18,9 +18,9 @@
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
 #include "orfield/observe/picture.hpp"
-#include "orfield/pipeline/evaluation_settings.hpp"
-#include "orfield/pipeline/result_record.hpp"
-#include "orfield/pipeline/summary.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
+#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/settings/evaluation_settings.hpp"
 #include "orfield/plugin/planner.hpp"
 
 namespace orfield::pipeline {

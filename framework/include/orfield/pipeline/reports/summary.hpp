@@ -14,9 +14,9 @@
 #include "orfield/core/expected.hpp"
 #include "orfield/eval/metrics.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/config_hash.hpp"
-#include "orfield/pipeline/provenance.hpp"
-#include "orfield/pipeline/result_record.hpp"
+#include "orfield/pipeline/records/config_hash.hpp"
+#include "orfield/pipeline/records/provenance.hpp"
+#include "orfield/pipeline/records/result_record.hpp"
 
 namespace orfield::pipeline {
 

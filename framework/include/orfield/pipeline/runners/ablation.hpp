@@ -21,7 +21,7 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace orfield::pipeline {

@@ -1,10 +1,10 @@
 // `orfield serve`: the online loop of one method (field source x planner) of an experiment on
 // its driver (a vehicle, a replay, the simulator in closed loop). Each scan the driver delivers
-// becomes a Frame (read through pipeline/frame_stream.hpp, as every runner reads); the Observer,
-// the method's field and its plan are computed with the same stages as `ablate`, `robustness` and
-// `drive` (observe/observer.hpp, pipeline/frame_stages.hpp, the method step of
-// pipeline/method_step.hpp), and the path goes back through Driver::command within a deadline,
-// guarded by a watchdog.
+// becomes a Frame (read through pipeline/stages/frame_stream.hpp, as every runner reads); the
+// Observer, the method's field and its plan are computed with the same stages as `ablate`,
+// `robustness` and `drive` (observe/observer.hpp, pipeline/stages/frame_stages.hpp, the method step
+// of pipeline/stages/method_step.hpp), and the path goes back through Driver::command within a
+// deadline, guarded by a watchdog.
 //
 // THE CONTRACT WITH A DRIVER (plugin/driver.hpp), as serve relies on it:
 //
@@ -76,7 +76,7 @@
 //
 // The record. The run folder gets config.yaml and run.json (as the other runners), serve.jsonl
 // (one JSON object per cycle, appended and flushed as each cycle ends: see ServeCycleRecord in
-// pipeline/serve_loop.hpp) and, at the end, serve_summary.json (ServeSummary: cycles, late,
+// pipeline/runners/serve_loop.hpp) and, at the end, serve_summary.json (ServeSummary: cycles, late,
 // failed, stops, re-sends, timeouts, dropped scans, median / p95 / max cycle ms, how it ended).
 #pragma once
 
@@ -91,7 +91,7 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/serve_loop.hpp"
+#include "orfield/pipeline/runners/serve_loop.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace orfield::pipeline {

@@ -1,8 +1,8 @@
-// ServeLoop: the cycle machinery of `orfield serve` (pipeline/serve.hpp states the contract with
-// the driver: threads, next()'s errors, the watchdog, stops, signals). It is independent of the
-// plugins: it reads frames from a Driver through a FrameStream (readOne), hands each to a
+// ServeLoop: the cycle machinery of `orfield serve` (pipeline/runners/serve.hpp states the contract
+// with the driver: threads, next()'s errors, the watchdog, stops, signals). It is independent of
+// the plugins: it reads frames from a Driver through a FrameStream (readOne), hands each to a
 // CycleCompute (runServe's is the Observer and the method step) on a worker thread, sends the
-// result (as trajectoryOf, pipeline/method_step.hpp) or the
+// result (as trajectoryOf, pipeline/stages/method_step.hpp) or the
 // watchdog's re-send / stop through Driver::command, calls Driver::publish, and gives every cycle
 // to a RecordSink (serve.jsonl). Times are wall-clock milliseconds from the return of next()
 // (the scan's arrival); paths are in the ego frame of their frame [m].
@@ -23,7 +23,7 @@
 #include "orfield/core/path.hpp"
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/frame_stream.hpp"
+#include "orfield/pipeline/stages/frame_stream.hpp"
 #include "orfield/plugin/driver.hpp"
 
 namespace orfield::pipeline {

@@ -4,8 +4,8 @@
 // budget and the frame's seed. Failures are values: a failed field or plan is the row's status,
 // never the run's. A planner's state across frames (PlanRequest::state) lives in the runner's
 // PairStates, one slot per (field, planner) pair, cleared where a sequence, drive or robustness
-// case starts. The runners call the planner through the method step (pipeline/method_step.hpp:
-// runMethod), which builds on these stages.
+// case starts. The runners call the planner through the method step
+// (pipeline/stages/method_step.hpp: runMethod), which builds on these stages.
 #pragma once
 
 #include <spdlog/logger.h>
@@ -20,7 +20,7 @@
 #include "orfield/core/or_field.hpp"
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/plugin_set.hpp"
+#include "orfield/pipeline/stages/plugin_set.hpp"
 #include "orfield/plugin/planner.hpp"
 
 namespace orfield::pipeline {

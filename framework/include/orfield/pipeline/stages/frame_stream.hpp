@@ -33,7 +33,7 @@
 #include "orfield/core/frame.hpp"
 #include "orfield/core/pose.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
 #include "orfield/plugin/driver.hpp"
 
 namespace orfield::pipeline {

@@ -25,8 +25,8 @@
 #include "orfield/core/path.hpp"
 #include "orfield/core/status.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/frame_stages.hpp"
-#include "orfield/pipeline/plugin_set.hpp"
+#include "orfield/pipeline/stages/frame_stages.hpp"
+#include "orfield/pipeline/stages/plugin_set.hpp"
 #include "orfield/plugin/planner.hpp"
 
 namespace orfield::pipeline {

@@ -15,9 +15,9 @@
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
 #include "orfield/observe/observer.hpp"
-#include "orfield/pipeline/evaluation_settings.hpp"
-#include "orfield/pipeline/plugin_set.hpp"
-#include "orfield/pipeline/selection.hpp"
+#include "orfield/pipeline/settings/evaluation_settings.hpp"
+#include "orfield/pipeline/settings/selection.hpp"
+#include "orfield/pipeline/stages/plugin_set.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace orfield::pipeline {

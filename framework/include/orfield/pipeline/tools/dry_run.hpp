@@ -1,11 +1,11 @@
 // Dry run (`orfield run`): checks an experiment end to end without its data stream. It runs the
-// experiment checks (pipeline/experiment_check.hpp: files the parameters name, the driver created
-// and its first frame read, every plugin of the ablation pairs created as the runner creates
-// them, wrappers reaching their base by id), then computes every used field once and plans once
-// with every pair on a synthetic frame (pipeline/synthetic_scene.hpp: a straight road with free
-// space, the OSM route window, its curve, initial field and distance map, on the experiment's
-// observation grid). Writes config.yaml, results.csv (one row per driver, field and pair) and
-// summary.md into the run folder.
+// experiment checks (pipeline/tools/experiment_check.hpp: files the parameters name, the driver
+// created and its first frame read, every plugin of the ablation pairs created as the runner
+// creates them, wrappers reaching their base by id), then computes every used field once and plans
+// once with every pair on a synthetic frame (pipeline/tools/synthetic_scene.hpp: a straight road
+// with free space, the OSM route window, its curve, initial field and distance map, on the
+// experiment's observation grid). Writes config.yaml, results.csv (one row per driver, field and
+// pair) and summary.md into the run folder.
 #pragma once
 
 #include <spdlog/logger.h>

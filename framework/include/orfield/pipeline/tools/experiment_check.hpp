@@ -20,7 +20,7 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/config/param_schema.hpp"
 #include "orfield/export.hpp"
-#include "orfield/pipeline/plugin_set.hpp"
+#include "orfield/pipeline/stages/plugin_set.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
 namespace orfield::pipeline {
