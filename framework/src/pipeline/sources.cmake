@@ -20,12 +20,14 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/records/folder_lock.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/config_hash.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/provenance.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/records/run_info.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/result_record.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/row_evaluation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/result_sink.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/drive_record.cpp
   # reports/: records to md/tex/html/png: summaries, run report, run and frame pictures, drive
   #   report (drive_report.cpp draws with OpenCV, found and linked by eval/sources.cmake)
+  ${CMAKE_CURRENT_LIST_DIR}/reports/method_style.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reports/summary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reports/run_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reports/frame_panels.cpp

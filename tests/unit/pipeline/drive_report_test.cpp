@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "orfield/pipeline/reports/run_viz.hpp"
+#include "orfield/pipeline/reports/method_style.hpp"
 
 namespace orfield::pipeline {
 namespace {

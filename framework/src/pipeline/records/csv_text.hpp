@@ -5,16 +5,14 @@
 #pragma once
 
 #include <cmath>
-#include <cstdio>
 #include <string>
+
+#include "numbers.hpp"
 
 namespace orfield::pipeline {
 
 inline std::string csvNumber(double v, int digits) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  return std::isfinite(v) ? fixedDigits(v, digits) : std::string();
 }
 
 inline std::string csvField(const std::string& s) {

@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/records/run_info.hpp"
 
 namespace fs = std::filesystem;
 

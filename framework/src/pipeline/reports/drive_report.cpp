@@ -16,7 +16,9 @@
 #include "orfield/eval/map_canvas.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/picture.hpp"
-#include "orfield/pipeline/reports/run_viz.hpp"
+#include "orfield/pipeline/reports/method_style.hpp"
+
+#include "../records/numbers.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -77,13 +79,6 @@ struct MethodStats {
   std::vector<double> curve;                  // mean Coverage(r); empty without a full curve
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 void addCurve(const DriveRecord& r, std::vector<double>* sum, int* n) {
   if (r.coverage_curve.empty()) return;
   if (sum->empty()) sum->assign(r.coverage_curve.size(), 0.0);
@@ -125,13 +120,6 @@ MethodStats statsOf(const Records& records) {
     s.curve = curve_sum;
   }
   return s;
-}
-
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 // ---- coverage_<scene>.png -------------------------------------------------------------------
@@ -178,7 +166,7 @@ void drawAxes(cv::Mat* m) {
     const cv::Point p = plotPoint(r, 0.0);
     cv::line(*m, {p.x, kTop}, p, kGridGrey, 1);
     cv::line(*m, p, {p.x, kBottom + 6}, cv::Scalar(0, 0, 0), 1);
-    putCentred(m, fixed(r, 1), {p.x, kBottom + 20}, 0.45);
+    putCentred(m, fixedOrDash(r, 1), {p.x, kBottom + 20}, 0.45);
   }
   cv::rectangle(*m, cv::Rect(kLeft, kTop, kRight - kLeft, kBottom - kTop), cv::Scalar(0, 0, 0), 1);
   putCentred(m, "r [m]", {(kLeft + kRight) / 2, kBottom + 48}, 0.6);
@@ -349,8 +337,8 @@ void coverageTable(std::ostringstream& md, const std::vector<DriveRecord>& recor
     if (mine.empty()) continue;
     const MethodStats s = statsOf(mine);
     md << "| " << method << " | " << s.drives;
-    for (double c : s.coverage) md << " | " << (s.drives > 0 ? fixed(100.0 * c, 1) : "-");
-    md << " | " << (s.drives > 0 ? fixed(s.interventions, 2) : "-") << " |\n";
+    for (double c : s.coverage) md << " | " << (s.drives > 0 ? fixedOrDash(100.0 * c, 1) : "-");
+    md << " | " << (s.drives > 0 ? fixedOrDash(s.interventions, 2) : "-") << " |\n";
   }
 }
 
@@ -380,9 +368,10 @@ void causeAndTimingTables(std::ostringstream& md, const std::vector<DriveRecord>
       }
       md << " | " << total << " |\n";
       timing << "| " << scene << " | " << method << " | " << s.cycles << " | " << s.late_cycles
-             << " | " << (s.cycles > 0 ? fixed(100.0 * s.late_cycles / s.cycles, 1) : "-") << " | "
-             << fixed(s.cycle_median_ms, 1) << " | " << fixed(s.cycle_max_ms, 1) << " | "
-             << fixed(s.distance_m, 1) << " | " << fixed(s.duration_s, 1) << " |\n";
+             << " | " << (s.cycles > 0 ? fixedOrDash(100.0 * s.late_cycles / s.cycles, 1) : "-")
+             << " | " << fixedOrDash(s.cycle_median_ms, 1) << " | "
+             << fixedOrDash(s.cycle_max_ms, 1) << " | " << fixedOrDash(s.distance_m, 1) << " | "
+             << fixedOrDash(s.duration_s, 1) << " |\n";
     }
   }
   md << timing.str();
@@ -409,7 +398,7 @@ std::string summaryMarkdown(const std::vector<DriveRecord>& records, const Drive
       std::count_if(records.begin(), records.end(), [](const DriveRecord& r) { return !ran(r); });
   std::ostringstream md;
   md << "# Drive " << info.name << "\n\nMode: " << info.realtime_mode << "; time limit "
-     << fixed(info.time_limit_s, 0) << " s per drive.\n\nDrives: " << records.size() << " ("
+     << fixedOrDash(info.time_limit_s, 0) << " s per drive.\n\nDrives: " << records.size() << " ("
      << records.size() - static_cast<std::size_t>(failed) << " ran, " << failed
      << " failed). Coverage and Interventions are means over the drives that ran (the paper's "
         "bar chart).\n";

@@ -14,8 +14,8 @@
 #include "orfield/eval/trajectory_picture.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/picture.hpp"
-#include "orfield/observe/picture_palette.hpp"
 #include "orfield/pipeline/reports/frame_panels.hpp"
+#include "orfield/pipeline/reports/method_style.hpp"
 #include "orfield/plan/plan_picture.hpp"
 
 namespace fs = std::filesystem;
@@ -104,22 +104,6 @@ core::Status drawPathsPanel(const fs::path& dir, const std::string& tag,
 }
 
 }  // namespace
-
-observe::Rgb methodColour(std::size_t index) { return observe::paletteColour(index); }
-
-std::string fileSafe(const std::string& name) {
-  std::string out;
-  for (char c : name) {
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_') {
-      out += c;
-    } else if (c == '\'') {
-      out += "_prime";
-    } else {
-      out += '_';
-    }
-  }
-  return out;
-}
 
 RunViz::RunViz(fs::path dir, int every, int max_frames)
     : dir_(std::move(dir)), every_(every), max_frames_(max_frames) {}

@@ -15,8 +15,8 @@
 #include "orfield/observe/observer.hpp"
 #include "orfield/pipeline/records/drive_record.hpp"
 #include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/records/run_info.hpp"
 #include "orfield/pipeline/reports/drive_report.hpp"
-#include "orfield/pipeline/reports/summary.hpp"
 #include "orfield/pipeline/runners/progress.hpp"
 #include "orfield/pipeline/settings/drive_settings.hpp"
 #include "orfield/pipeline/stages/frame_stages.hpp"
@@ -25,6 +25,7 @@
 #include "orfield/pipeline/stages/run_setup.hpp"
 #include "orfield/sim/sim_config.hpp"
 
+#include "../records/numbers.hpp"
 #include "../stages/elapsed.hpp"
 
 namespace fs = std::filesystem;
@@ -130,12 +131,6 @@ struct CycleTally {
   std::vector<double> ms;
   int late = 0, plan_failures = 0;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 class DriveLoop {
  public:
@@ -248,7 +243,7 @@ class DriveLoop {
     for (const core::Intervention& i : tally.events) ++rec->interventions[i.cause];
     rec->cycles = static_cast<int>(cycles.ms.size());
     rec->late_cycles = cycles.late;
-    rec->cycle_median_ms = median(cycles.ms);
+    rec->cycle_median_ms = median(cycles.ms, 0.0);
     rec->cycle_max_ms =
         cycles.ms.empty() ? 0.0 : *std::max_element(cycles.ms.begin(), cycles.ms.end());
     if (!tally.cross_track.empty()) {

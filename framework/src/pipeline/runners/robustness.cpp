@@ -12,12 +12,14 @@
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/observe/picture.hpp"
-#include "orfield/pipeline/reports/run_viz.hpp"
+#include "orfield/pipeline/reports/method_style.hpp"
 #include "orfield/pipeline/stages/frame_stages.hpp"
 #include "orfield/pipeline/stages/frame_stream.hpp"
 #include "orfield/pipeline/stages/method_step.hpp"
 #include "orfield/pipeline/stages/run_setup.hpp"
 #include "orfield/plugin/planner.hpp"
+
+#include "../records/numbers.hpp"
 
 namespace fs = std::filesystem;
 
@@ -47,12 +49,6 @@ observe::RgbImage background(const core::Observation& obs) {
     }
   }
   return img;
-}
-
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 }  // namespace
@@ -260,9 +256,10 @@ core::Status writeRobustnessCsv(const fs::path& dir, const std::vector<Row>& row
                                 const std::vector<RobustnessMethodResult>& results) {
   std::string csv = "angle_deg,method,status,points,inside,share\n";
   for (const Row& r : rows) {
-    csv += fixed(r.angle_deg, 1) + "," + results[r.method].method + "," + r.status + "," +
+    csv += fixedDigits(r.angle_deg, 1) + "," + results[r.method].method + "," + r.status + "," +
            std::to_string(r.count.points) + "," + std::to_string(r.count.inside) + "," +
-           (r.ok() ? fixed(static_cast<double>(r.count.inside) / r.count.points, 4) : "") + "\n";
+           (r.ok() ? fixedDigits(static_cast<double>(r.count.inside) / r.count.points, 4) : "") +
+           "\n";
   }
   return io::writeFileAtomic(dir / "robustness.csv", csv);
 }
@@ -317,7 +314,7 @@ core::Status writeRobustnessReport(const fs::path& dir, const config::Experiment
   md << "# Robustness analysis: " << experiment.name << "\n\n"
      << unreadableNote(read, options.frame) << "Sequence " << sequence << ", frame "
      << options.frame << ": the whole OSM route "
-     << "rotated about the ego from 0 to 360 deg in steps of " << fixed(options.step_deg, 1)
+     << "rotated about the ego from 0 to 360 deg in steps of " << fixedDigits(options.step_deg, 1)
      << " deg (" << angles << " rotations). Each method plans on every rotated route; its "
      << "path, resampled every 0.5 m, is checked against the observation's free space (points "
      << "outside the grid count as outside).\n\n"
@@ -327,9 +324,9 @@ core::Status writeRobustnessReport(const fs::path& dir, const config::Experiment
     const RobustnessMethodResult& r = results[m];
     const observe::Rgb c = colourOf(m);
     md << "| " << r.method << " | " << int(c[0]) << ", " << int(c[1]) << ", " << int(c[2]) << " | "
-       << (r.plans > 0 ? fixed(100.0 * r.inside_share, 1) + " %" : "-") << " | "
-       << (r.plans > 0 ? fixed(100.0 * r.pooled_share, 1) + " %" : "-") << " | " << r.plans << " | "
-       << r.failed << " | robustness_" << fileSafe(r.method) << ".png |\n";
+       << (r.plans > 0 ? fixedDigits(100.0 * r.inside_share, 1) + " %" : "-") << " | "
+       << (r.plans > 0 ? fixedDigits(100.0 * r.pooled_share, 1) + " %" : "-") << " | " << r.plans
+       << " | " << r.failed << " | robustness_" << fileSafe(r.method) << ".png |\n";
   }
   md << "\nMean inside share: the mean over the rotations that gave a path of the share of its "
         "points in free space; pooled share: all inside points over all points. Failed: the "
@@ -341,7 +338,7 @@ core::Status writeRobustnessReport(const fs::path& dir, const config::Experiment
 
 core::Status checkOptions(const RobustnessOptions& options) {
   if (!(options.step_deg > 0.0 && options.step_deg <= 180.0)) {
-    return core::invalidArgument("--step-deg = " + fixed(options.step_deg, 3) +
+    return core::invalidArgument("--step-deg = " + fixedDigits(options.step_deg, 3) +
                                  ": must be in (0, 180]");
   }
   if (options.frame < 0) {

@@ -9,7 +9,7 @@
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/pipeline/records/folder_lock.hpp"
-#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/records/run_info.hpp"
 #include "orfield/pipeline/stages/frame_stages.hpp"
 #include "orfield/pipeline/stages/method_step.hpp"
 #include "orfield/pipeline/stages/run_setup.hpp"

@@ -10,6 +10,7 @@
 #include "orfield/pipeline/stages/frame_stream.hpp"
 #include "orfield/pipeline/stages/method_step.hpp"
 
+#include "../records/numbers.hpp"
 #include "../stages/elapsed.hpp"
 #include "serve_worker.hpp"
 
@@ -21,13 +22,6 @@ double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
   return v[std::min(v.size() - 1, rank > 0 ? rank - 1 : 0)];
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
 }
 
 template <class F>
@@ -298,7 +292,7 @@ struct ServeLoop::Impl {
     sendStop(c, reason);
     publish(c, nullptr);
     emit(c);
-    summary.median_ms = median(cycle_ms);
+    summary.median_ms = median(cycle_ms, 0.0);
     summary.p95_ms = percentile(cycle_ms, 0.95);
     summary.max_ms = cycle_ms.empty() ? 0.0 : *std::max_element(cycle_ms.begin(), cycle_ms.end());
     logger->info("serve: {}", summaryLine(summary));

@@ -5,7 +5,7 @@
 // trajectory of every method against the ground truth and the OSM route. Every panel carries a
 // title (sequence, frame, field or method, category), a legend, a direction key and a scale bar
 // (eval/panel_picture.hpp); a method has the same colour (methodColour of its index in the run's
-// pairs) in every picture of the run.
+// pairs, reports/method_style.hpp) in every picture of the run.
 #pragma once
 
 #include <filesystem>
@@ -19,7 +19,7 @@
 #include "orfield/export.hpp"
 #include "orfield/observe/picture.hpp"
 #include "orfield/pipeline/records/result_record.hpp"
-#include "orfield/pipeline/reports/summary.hpp"
+#include "orfield/pipeline/records/run_info.hpp"
 #include "orfield/pipeline/settings/evaluation_settings.hpp"
 #include "orfield/plugin/planner.hpp"
 
@@ -70,13 +70,6 @@ class ORFIELD_API RunViz {
   int asked_ = 0, drawn_ = 0;
   bool warned_ = false;
 };
-
-// The colour of the method with this index in every picture of a run (observe::paletteColour:
-// pairwise different at any count).
-ORFIELD_API observe::Rgb methodColour(std::size_t index);
-
-// File-name form of a method or id ("Di.'/RRT" -> "Di._prime_RRT").
-ORFIELD_API std::string fileSafe(const std::string& name);
 
 // Per sequence: fuses every method's plans over time (evaluation.fusion) and draws them with the
 // ground truth (the ego poses) and the OSM route (route_<seq>.csv). Returns a markdown section
