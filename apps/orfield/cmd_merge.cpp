@@ -1,8 +1,8 @@
-// `orfield merge`: joins the run folders of `orfield ablate --shard I/N` into one.
+// `orfield merge`: joins the run folders of `orfield ablate --shard I/N` or `orfield drive
+// --shard I/N` into one (pipeline::mergeRuns, the one merge).
 #include <iostream>
 
 #include "command.hpp"
-#include "orfield/pipeline/runners/drive.hpp"
 #include "orfield/pipeline/runners/merge.hpp"
 
 namespace orfield::cli {
@@ -12,7 +12,9 @@ void setup(CLI::App& app, GlobalOptions& options) {
   auto* cmd = app.add_subcommand("merge", "Merge ablation or drive run folders (shards) into one");
   auto dirs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("DIR", *dirs, "Run folders of one ablation")->required()->expected(1, -1);
+  cmd->add_option("DIR", *dirs, "Run folders of one ablation or drive run")
+      ->required()
+      ->expected(1, -1);
   cmd->add_option("--out", *out, "Merged run folder (created)")->required();
   cmd->footer(
       "Examples:\n"
@@ -28,20 +30,15 @@ void setup(CLI::App& app, GlobalOptions& options) {
       std::cerr << *out << ": cannot create: " << ec.message() << "\n";
       throw Exit{1};
     }
-    if (std::filesystem::exists(paths.front() / "drive.jsonl")) {  // shards of `orfield drive`
-      auto drives = pipeline::mergeDriveRuns(paths, *out, logger);
-      if (!drives) {
-        std::cerr << drives.status().message() << "\n";
-        throw Exit{1};
-      }
-      std::cout << "merged " << paths.size() << " drive folders: " << drives.value()
-                << " drives into " << *out << "\n";
-      return;
-    }
     auto summary = pipeline::mergeRuns(paths, *out, logger);
     if (!summary) {
       std::cerr << summary.status().message() << "\n";
       throw Exit{1};
+    }
+    if (summary->drives) {
+      std::cout << "merged " << summary->folders << " drive folders: " << summary->rows
+                << " drives into " << *out << "\n";
+      return;
     }
     std::cout << "merged " << summary->folders << " folders: " << summary->rows << " rows ("
               << summary->duplicates << " duplicates dropped) into " << *out << "\n";

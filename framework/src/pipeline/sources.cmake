@@ -23,8 +23,10 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/records/run_info.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/result_record.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/row_evaluation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/records/record_log.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/result_sink.cpp
   ${CMAKE_CURRENT_LIST_DIR}/records/drive_record.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/records/serve_record.cpp
   # reports/: records to md/tex/html/png: summaries, run report, run and frame pictures, drive
   #   report (drive_report.cpp draws with OpenCV, found and linked by eval/sources.cmake)
   ${CMAKE_CURRENT_LIST_DIR}/reports/method_style.cpp
@@ -41,7 +43,6 @@ target_sources(orfield_framework PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/runners/robustness.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runners/drive.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runners/serve_worker.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/runners/serve_record.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runners/serve_loop.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runners/serve.cpp
   # tools/: the dry run, the experiment and plugin checks, the Slurm job writer

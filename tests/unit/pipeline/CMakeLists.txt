@@ -20,3 +20,4 @@ orfield_add_test(render_frame_test SOURCES render_frame_test.cpp LINK opencv_cor
 target_include_directories(render_frame_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 orfield_add_test(result_record_test SOURCES result_record_test.cpp)
 orfield_add_test(method_step_test SOURCES method_step_test.cpp)
+orfield_add_test(record_log_test SOURCES record_log_test.cpp)

@@ -9,6 +9,7 @@
 
 #include "experiment_run_fixture.hpp"
 #include "orfield/pipeline/records/drive_record.hpp"
+#include "orfield/pipeline/runners/merge.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -109,9 +110,10 @@ TEST_F(DriveTest, ShardsMergeIntoTheSingleRun) {
     shards.push_back(root_ / ("s" + std::to_string(i)));
   }
   fs::create_directories(root_ / "merged");
-  auto m = mergeDriveRuns(shards, root_ / "merged", logger_);
+  auto m = mergeRuns(shards, root_ / "merged", logger_);
   ASSERT_TRUE(m.hasValue()) << m.status().message();
-  EXPECT_EQ(m.value(), 2);
+  EXPECT_TRUE(m->drives);
+  EXPECT_EQ(m->rows, 2u);
   EXPECT_EQ(stableColumns(root_ / "merged"), stableColumns(root_ / "single"));
 }
 

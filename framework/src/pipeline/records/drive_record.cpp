@@ -16,7 +16,6 @@
 #include "orfield/io/atomic_file.hpp"
 
 #include "csv_text.hpp"
-#include "json_lines.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -244,9 +243,25 @@ std::string toCsvLine(const DriveRecord& r) {
   return o.str();
 }
 
+RowFormat<DriveRecord> driveRowFormat() {
+  RowFormat<DriveRecord> f;
+  f.log = "drive.jsonl";
+  f.line = [](const DriveRecord& r) { return toJsonLine(r); };
+  f.parse = [](const std::string& line) { return driveRecordFromJsonLine(line); };
+  f.unit = [](const DriveRecord& r) { return driveUnit(r.pair, r.scene, r.start); };
+  f.sort = sortDriveRecords;
+  f.table = "drive.csv";
+  f.table_header = driveCsvHeader();
+  f.table_line = [](const DriveRecord& r) { return toCsvLine(r); };
+  return f;
+}
+
+std::string driveUnit(int pair, const std::string& scene, int start) {
+  return std::to_string(pair) + '\n' + scene + '\n' + std::to_string(start);
+}
+
 core::Expected<ReadDriveRecords> readDriveRecords(const std::filesystem::path& jsonl) {
-  return readJsonLines<ReadDriveRecords>(
-      jsonl, [](const std::string& line) { return driveRecordFromJsonLine(line); });
+  return readLog(jsonl, driveRowFormat());
 }
 
 void sortDriveRecords(std::vector<DriveRecord>* records) {
@@ -261,13 +276,7 @@ void sortDriveRecords(std::vector<DriveRecord>* records) {
 
 core::Status writeDriveRecordFiles(const std::filesystem::path& dir,
                                    const std::vector<DriveRecord>& records) {
-  std::string jsonl, csv = driveCsvHeader() + "\n";
-  for (const DriveRecord& r : records) {
-    jsonl += toJsonLine(r) + "\n";
-    csv += toCsvLine(r) + "\n";
-  }
-  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "drive.jsonl", jsonl));
-  return io::writeFileAtomic(dir / "drive.csv", csv);
+  return writeLog(dir, driveRowFormat(), records);
 }
 
 }  // namespace orfield::pipeline

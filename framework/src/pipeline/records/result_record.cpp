@@ -12,7 +12,6 @@
 #include "orfield/io/atomic_file.hpp"
 
 #include "csv_text.hpp"
-#include "json_lines.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -157,9 +156,25 @@ std::string toCsvLine(const ResultRecord& r, eval::MetricDefinition d) {
   return o.str();
 }
 
+RowFormat<ResultRecord> resultRowFormat(eval::MetricDefinition definition) {
+  RowFormat<ResultRecord> f;
+  f.log = "metrics.jsonl";
+  f.line = [](const ResultRecord& r) { return toJsonLine(r); };
+  f.parse = [](const std::string& line) { return fromJsonLine(line); };
+  f.unit = [](const ResultRecord& r) { return frameUnit(r.sequence, r.frame); };
+  f.sort = sortRecords;
+  f.table = "results.csv";
+  f.table_header = csvHeader();
+  f.table_line = [definition](const ResultRecord& r) { return toCsvLine(r, definition); };
+  return f;
+}
+
+std::string frameUnit(const std::string& sequence, std::int64_t frame) {
+  return sequence + '\n' + std::to_string(frame);
+}
+
 core::Expected<ReadRecords> readRecords(const std::filesystem::path& jsonl) {
-  return readJsonLines<ReadRecords>(jsonl,
-                                    [](const std::string& line) { return fromJsonLine(line); });
+  return readLog(jsonl, resultRowFormat(eval::MetricDefinition::kPaper));
 }
 
 void sortRecords(std::vector<ResultRecord>* records) {
@@ -175,13 +190,7 @@ void sortRecords(std::vector<ResultRecord>* records) {
 core::Status writeRecordFiles(const std::filesystem::path& dir,
                               const std::vector<ResultRecord>& records,
                               eval::MetricDefinition definition) {
-  std::string jsonl, csv = csvHeader() + "\n";
-  for (const ResultRecord& r : records) {
-    jsonl += toJsonLine(r) + "\n";
-    csv += toCsvLine(r, definition) + "\n";
-  }
-  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "metrics.jsonl", jsonl));
-  return io::writeFileAtomic(dir / "results.csv", csv);
+  return writeLog(dir, resultRowFormat(definition), records);
 }
 
 }  // namespace orfield::pipeline

@@ -12,27 +12,21 @@ core::Expected<ResultSink> ResultSink::open(const fs::path& dir, const Pairs& pa
                                             eval::MetricDefinition definition,
                                             spdlog::logger& logger,
                                             const std::vector<PairConfigHash>& hashes) {
-  auto lock = FolderLock::acquire(dir);
-  if (!lock) return lock.status();
-  ResultSink sink(std::move(lock.value()), dir, definition);
-  auto existing = readRecords(dir / "metrics.jsonl");
-  if (!existing) return existing.status();
-  if (!existing->records.empty() || existing->dropped_lines > 0) {
-    ORFIELD_RETURN_IF_ERROR(sink.checkConfig(pairs, hashes, logger));
-  }
-  sink.dropped_partial_lines_ = existing->dropped_lines;
-  auto kept = sink.keepCompleteFrames(existing.value(), pairs);
+  auto log = RecordLog<ResultRecord>::open(dir, resultRowFormat(definition));
+  if (!log) return log.status();
+  ResultSink sink(std::move(log.value()), dir);
+  const ReadRecords& existing = sink.log_.held();
+  const bool resuming = !existing.records.empty() || existing.dropped_lines > 0;
+  if (resuming) ORFIELD_RETURN_IF_ERROR(sink.checkConfig(pairs, hashes, logger));
+  sink.dropped_partial_lines_ = existing.dropped_lines;
+  auto kept = sink.keepCompleteFrames(existing, pairs);
   if (!kept) return kept.status();
-  for (const ResultRecord& r : kept.value()) sink.done_.insert({r.sequence, r.frame});
-  if (!existing->records.empty() || sink.dropped_partial_lines_ > 0) {
+  const std::size_t dropped = existing.records.size() - kept->size() + existing.dropped_lines;
+  ORFIELD_RETURN_IF_ERROR(sink.log_.resume(std::move(kept.value())));
+  if (resuming) {
     logger.info("resuming {}: {} complete frames kept, {} rows of a partial frame dropped",
-                dir.string(), sink.done_.size(),
-                existing->records.size() - kept->size() + sink.dropped_partial_lines_);
+                dir.string(), sink.log_.unitsDone(), dropped);
   }
-  ORFIELD_RETURN_IF_ERROR(writeRecordFiles(dir, kept.value(), definition));
-  sink.jsonl_.open(dir / "metrics.jsonl", std::ios::app);
-  sink.csv_.open(dir / "results.csv", std::ios::app);
-  if (!sink.jsonl_ || !sink.csv_) return core::ioError(dir.string() + ": cannot append results");
   return sink;
 }
 
@@ -75,26 +69,12 @@ core::Expected<std::vector<ResultRecord>> ResultSink::keepCompleteFrames(
   return kept;
 }
 
-core::Status ResultSink::append(const std::vector<ResultRecord>& rows) {
-  std::string jl, cl;
-  for (const ResultRecord& r : rows) {
-    jl += toJsonLine(r) + "\n";
-    cl += toCsvLine(r, definition_) + "\n";
-  }
-  jsonl_ << jl << std::flush;
-  csv_ << cl << std::flush;
-  if (!jsonl_ || !csv_) return core::ioError(dir_.string() + ": writing results failed");
-  return core::Status::ok();
-}
+core::Status ResultSink::append(const std::vector<ResultRecord>& rows) { return log_.append(rows); }
 
 core::Expected<std::vector<ResultRecord>> ResultSink::finish() {
-  jsonl_.close();
-  csv_.close();
-  auto all = readRecords(dir_ / "metrics.jsonl");
+  auto all = log_.finish();
   if (!all) return all.status();
   unreadable_at_finish_ = all->dropped_lines;
-  sortRecords(&all->records);
-  ORFIELD_RETURN_IF_ERROR(writeRecordFiles(dir_, all->records, definition_));
   return std::move(all->records);
 }
 

@@ -3,18 +3,15 @@
 #include <algorithm>
 #include <any>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
-#include <set>
-#include <tuple>
 
 #include "orfield/config/yaml_util.hpp"
 #include "orfield/eval/coverage.hpp"
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
 #include "orfield/pipeline/records/drive_record.hpp"
-#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/records/record_log.hpp"
 #include "orfield/pipeline/records/run_info.hpp"
 #include "orfield/pipeline/reports/drive_report.hpp"
 #include "orfield/pipeline/runners/progress.hpp"
@@ -38,7 +35,7 @@ struct DriveUnit {
   int pair = 0;
   const DriveScene* scene = nullptr;
   int start = 0;
-  std::tuple<int, std::string, int> key() const { return {pair, scene->id, start}; }
+  std::string key() const { return driveUnit(pair, scene->id, start); }  // its log unit
 };
 
 core::Expected<DriveSettings> driveSettingsOf(const config::Experiment& experiment,
@@ -293,26 +290,26 @@ class DriveLoop {
   std::shared_ptr<spdlog::logger> shared_logger_;
 };
 
-// The records already in the folder (a partial last line of a killed run dropped); refuses
-// records of another method list.
-core::Expected<std::vector<DriveRecord>> resumeRecords(const fs::path& dir, const RunSetup& setup,
-                                                       spdlog::logger& logger) {
-  auto read = readDriveRecords(dir / "drive.jsonl");
-  if (!read) return read.status();
-  for (const DriveRecord& r : read->records) {
+// Resumes the drives the folder's log already holds (a partial last line of a killed run dropped);
+// refuses records of another method list.
+core::Status resumeDrives(RecordLog<DriveRecord>& log, const RunSetup& setup,
+                          spdlog::logger& logger) {
+  const ReadDriveRecords& held = log.held();
+  for (const DriveRecord& r : held.records) {
     if (r.pair < 0 || r.pair >= static_cast<int>(setup.pairs.size()) ||
         setup.methodName(static_cast<std::size_t>(r.pair)) != r.method) {
-      return core::failedPrecondition((dir / "drive.jsonl").string() +
+      return core::failedPrecondition((log.dir() / "drive.jsonl").string() +
                                       " holds drives of another config (method " + r.method +
                                       "); resume with the same config and --only, or use a new "
                                       "--out folder");
     }
   }
-  sortDriveRecords(&read->records);
-  if (!read->records.empty() || read->dropped_lines > 0)
-    logger.info("resuming {}: {} drives kept, {} partial lines dropped", dir.string(),
-                read->records.size(), read->dropped_lines);
-  return std::move(read->records);
+  const int dropped = held.dropped_lines;
+  ORFIELD_RETURN_IF_ERROR(log.resume(held.records));
+  if (log.unitsDone() > 0 || dropped > 0)
+    logger.info("resuming {}: {} drives kept, {} partial lines dropped", log.dir().string(),
+                log.unitsDone(), dropped);
+  return core::Status::ok();
 }
 
 // The town's ground as the report's background (the same colours as the simulator's town.png).
@@ -361,35 +358,26 @@ long long driverSeed(const config::Experiment& e) {
   return e.driver && e.driver->params["seed"] ? e.driver->params["seed"].as<long long>() : -1;
 }
 
-core::Status runUnits(const config::Experiment& experiment, const RunSetup& setup,
-                      const DriveSettings& settings, const DriveOptions& options,
-                      plugin::PluginHost& host, const std::vector<DriveUnit>& units,
-                      const std::vector<DriveRecord>& kept, DriveSummary* summary,
-                      const std::shared_ptr<spdlog::logger>& logger) {
-  std::set<std::tuple<int, std::string, int>> done;
-  for (const DriveRecord& r : kept) done.insert({r.pair, r.scene, r.start});
+core::Status runUnits(DriveLoop& loop, const DriveOptions& options,
+                      const std::vector<DriveUnit>& units, RecordLog<DriveRecord>& log,
+                      DriveSummary* summary, spdlog::logger& logger) {
   std::vector<const DriveUnit*> mine;
   for (std::size_t u = 0; u < units.size(); ++u) {
-    if (static_cast<int>(u % static_cast<std::size_t>(options.shard.count)) == options.shard.index)
-      mine.push_back(&units[u]);
+    if (options.shard.owns(static_cast<std::int64_t>(u))) mine.push_back(&units[u]);
   }
-  std::ofstream jsonl(options.out_dir / "drive.jsonl", std::ios::app);
-  if (!jsonl) return core::ioError(options.out_dir.string() + ": cannot append drive.jsonl");
   Progress progress("drives", static_cast<std::int64_t>(mine.size()), options.progress);
-  DriveLoop loop(experiment, setup, settings, host, *logger, logger);
   std::int64_t handled = 0, skipped = 0;
   for (const DriveUnit* unit : mine) {
-    if (done.count(unit->key())) {
+    if (log.done(unit->key())) {
       ++summary->drives_resumed;
       progress.update(++handled, ++skipped);
       continue;
     }
     const DriveRecord rec = loop.drive(*unit);
-    logger->info("drive {} {} start {}: {} ({}), {:.0f} m, {} interventions, coverage@3m {:.2f}",
-                 rec.method, rec.scene, rec.start, rec.end, rec.status, rec.distance_m,
-                 rec.interventionCount(), rec.coverage[1]);
-    jsonl << toJsonLine(rec) + "\n" << std::flush;
-    if (!jsonl) return core::ioError(options.out_dir.string() + ": writing drive.jsonl failed");
+    logger.info("drive {} {} start {}: {} ({}), {:.0f} m, {} interventions, coverage@3m {:.2f}",
+                rec.method, rec.scene, rec.start, rec.end, rec.status, rec.distance_m,
+                rec.interventionCount(), rec.coverage[1]);
+    ORFIELD_RETURN_IF_ERROR(log.append({rec}));
     ++summary->drives_run;
     progress.update(++handled, skipped);
   }
@@ -427,20 +415,16 @@ core::Expected<DriveSummary> runDrive(const config::Experiment& experiment,
   if (!setup) return setup.status();
   auto units = listUnits(setup.value(), settings.value(), options, settings->starts);
   if (!units) return units.status();
-  auto lock = FolderLock::acquire(options.out_dir);
-  if (!lock) return lock.status();
-  auto kept = resumeRecords(options.out_dir, setup.value(), *logger);
-  if (!kept) return kept.status();
-  ORFIELD_RETURN_IF_ERROR(writeDriveRecordFiles(options.out_dir, kept.value()));
+  auto log = RecordLog<DriveRecord>::open(options.out_dir, driveRowFormat());
+  if (!log) return log.status();
+  ORFIELD_RETURN_IF_ERROR(resumeDrives(log.value(), setup.value(), *logger));
   ORFIELD_RETURN_IF_ERROR(writeRunFiles(experiment, setup.value(), options.out_dir));
 
   DriveSummary summary;
-  ORFIELD_RETURN_IF_ERROR(runUnits(experiment, setup.value(), settings.value(), options, host,
-                                   units.value(), kept.value(), &summary, logger));
-  auto all = readDriveRecords(options.out_dir / "drive.jsonl");
+  DriveLoop loop(experiment, setup.value(), settings.value(), host, *logger, logger);
+  ORFIELD_RETURN_IF_ERROR(runUnits(loop, options, units.value(), log.value(), &summary, *logger));
+  auto all = log->finish();
   if (!all) return all.status();
-  sortDriveRecords(&all->records);
-  ORFIELD_RETURN_IF_ERROR(writeDriveRecordFiles(options.out_dir, all->records));
   summary.records = static_cast<int>(all->records.size());
   for (const DriveRecord& r : all->records) summary.drives_failed += r.status == "failed" ? 1 : 0;
   if (options.report) {
@@ -450,51 +434,20 @@ core::Expected<DriveSummary> runDrive(const config::Experiment& experiment,
   return summary;
 }
 
-core::Expected<int> mergeDriveRuns(const std::vector<fs::path>& dirs, const fs::path& out_dir,
-                                   const std::shared_ptr<spdlog::logger>& logger) {
-  if (dirs.empty()) return core::invalidArgument("merge: no run folders given");
-  auto lock = FolderLock::acquire(out_dir);
-  if (!lock) return lock.status().withContext("merge");
-  std::vector<DriveRecord> records;
-  for (const fs::path& dir : dirs) {
-    auto read = readDriveRecords(dir / "drive.jsonl");
-    if (!read) return read.status();
-    if (read->dropped_lines > 0)
-      logger->warn("merge: {}: {} unreadable lines dropped (resume that shard first)", dir.string(),
-                   read->dropped_lines);
-    records.insert(records.end(), read->records.begin(), read->records.end());
-  }
-  sortDriveRecords(&records);
-  ORFIELD_RETURN_IF_ERROR(writeDriveRecordFiles(out_dir, records));
-  // The report from the first folder's effective config (its scene paths are absolute).
-  const fs::path config = dirs.front() / "config.yaml";
-  std::error_code ec;
-  fs::copy_file(config, out_dir / "config.yaml", fs::copy_options::overwrite_existing, ec);
-  std::optional<RunInfo> info;  // the first folder's, with the merged selection
-  std::vector<RunSelection> selections;
-  for (const fs::path& dir : dirs) {
-    auto run = readRunInfo(dir);
-    if (!run) return run.status();
-    selections.push_back(run->provenance.selection);
-    if (!info) info = std::move(run.value());
-  }
-  std::string missing;
-  info->provenance.selection = mergeSelections(selections, &missing);
-  if (!missing.empty()) logger->warn("merge: {}", missing);
-  ORFIELD_RETURN_IF_ERROR(writeRunInfo(out_dir, info.value()));
+core::Status writeMergedDriveReport(const fs::path& out_dir, const fs::path& config,
+                                    const std::string& name, const Pairs& pairs,
+                                    const std::vector<DriveRecord>& records) {
   auto loaded = config::loadYamlFile(config);
   if (!loaded) return loaded.status();
   try {
     const YAML::Node& root = loaded.value();
-    auto settings = DriveSettings::fromYaml(root["drive"], dirs.front());
+    auto settings = DriveSettings::fromYaml(root["drive"], config.parent_path());
     if (!settings) return settings.status().withContext(config.string());
     const long long seed = root["driver"]["seed"] ? root["driver"]["seed"].as<long long>() : -1;
-    ORFIELD_RETURN_IF_ERROR(
-        writeReport(out_dir, info->name, info->pairs, settings.value(), seed, records));
+    return writeReport(out_dir, name, pairs, settings.value(), seed, records);
   } catch (const YAML::Exception& e) {
     return core::parseError(config.string() + ": " + e.what());
   }
-  return static_cast<int>(records.size());
 }
 
 }  // namespace orfield::pipeline

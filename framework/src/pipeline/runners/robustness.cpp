@@ -19,6 +19,7 @@
 #include "orfield/pipeline/stages/run_setup.hpp"
 #include "orfield/plugin/planner.hpp"
 
+#include "../records/csv_text.hpp"
 #include "../records/numbers.hpp"
 
 namespace fs = std::filesystem;
@@ -256,10 +257,10 @@ core::Status writeRobustnessCsv(const fs::path& dir, const std::vector<Row>& row
                                 const std::vector<RobustnessMethodResult>& results) {
   std::string csv = "angle_deg,method,status,points,inside,share\n";
   for (const Row& r : rows) {
-    csv += fixedDigits(r.angle_deg, 1) + "," + results[r.method].method + "," + r.status + "," +
-           std::to_string(r.count.points) + "," + std::to_string(r.count.inside) + "," +
-           (r.ok() ? fixedDigits(static_cast<double>(r.count.inside) / r.count.points, 4) : "") +
-           "\n";
+    const double share = static_cast<double>(r.count.inside) / r.count.points;
+    csv += csvNumber(r.angle_deg, 1) + "," + csvField(results[r.method].method) + "," +
+           csvField(r.status) + "," + std::to_string(r.count.points) + "," +
+           std::to_string(r.count.inside) + "," + (r.ok() ? csvNumber(share, 4) : "") + "\n";
   }
   return io::writeFileAtomic(dir / "robustness.csv", csv);
 }

@@ -1,15 +1,16 @@
 // runServe: the experiment's setup for one method (RunSetup, its PluginSet), the driver, the
 // cycle compute (Observer, computeFields and the method step runMethod: the stages of `ablate`,
-// `robustness` and `drive`), the ServeLoop and the run folder's record.
+// `robustness` and `drive`), the ServeLoop and the run folder's record log (serve.jsonl,
+// records/record_log.hpp).
 #include "orfield/pipeline/runners/serve.hpp"
 
 #include <any>
-#include <fstream>
 
 #include "orfield/io/atomic_file.hpp"
 #include "orfield/observe/observer.hpp"
-#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/records/record_log.hpp"
 #include "orfield/pipeline/records/run_info.hpp"
+#include "orfield/pipeline/records/serve_record.hpp"
 #include "orfield/pipeline/stages/frame_stages.hpp"
 #include "orfield/pipeline/stages/method_step.hpp"
 #include "orfield/pipeline/stages/run_setup.hpp"
@@ -129,18 +130,17 @@ core::Expected<ServeSummary> runServe(const config::Experiment& experiment,
   ORFIELD_RETURN_IF_ERROR(options.validate());
   auto setup = serveSetup(experiment, host, options, logger);
   if (!setup) return setup.status();
-  auto lock = FolderLock::acquire(options.out_dir);
-  if (!lock) return lock.status();
+  auto log = RecordLog<ServeCycleRecord>::open(options.out_dir, serveRowFormat());
+  if (!log) return log.status();
   ORFIELD_RETURN_IF_ERROR(writeRunFiles(experiment, setup.value(), options));
   auto driver = PluginSet::createDriver(experiment, host, logger);
   if (!driver) return driver.status();
-  std::ofstream jsonl(options.out_dir / "serve.jsonl");
-  if (!jsonl) return core::ioError(options.out_dir.string() + ": cannot write serve.jsonl");
-  bool write_failed = false;
+  ORFIELD_RETURN_IF_ERROR(log->resume({}));  // a new serve.jsonl
+  core::Status write_failed = core::Status::ok();
   auto sink = [&](const ServeCycleRecord& r) {
-    jsonl << toJsonLine(r) << "\n" << std::flush;
-    if (!jsonl && !write_failed) logger->error("serve: writing serve.jsonl failed");
-    write_failed = write_failed || !jsonl;
+    const core::Status st = log->append({r});
+    if (!st.isOk() && write_failed.isOk()) logger->error("serve: {}", st.message());
+    if (write_failed.isOk()) write_failed = st;
   };
   const std::string method = setup->methodName(0);
   logger->info("serve: {} on the {} driver, deadline {} ms, record {}", method,
@@ -155,7 +155,8 @@ core::Expected<ServeSummary> runServe(const config::Experiment& experiment,
     ORFIELD_RETURN_IF_ERROR(
         io::writeFileAtomic(options.out_dir / "serve_summary.json", toJson(summary)));
   }
-  if (write_failed) return core::ioError(options.out_dir.string() + ": writing serve.jsonl failed");
+  log->close();
+  if (!write_failed.isOk()) return write_failed.withContext("serve.jsonl");
   return summary;
 }
 

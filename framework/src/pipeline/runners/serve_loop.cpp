@@ -15,6 +15,19 @@
 #include "serve_worker.hpp"
 
 namespace orfield::pipeline {
+
+core::Status ServeLoopParams::validate() const {
+  if (!std::isfinite(deadline_ms) || deadline_ms <= 0.0)
+    return core::invalidArgument("deadline_ms = " + std::to_string(deadline_ms) + ": must be > 0");
+  if (max_cycles < -1 || max_cycles == 0)
+    return core::invalidArgument("max_cycles = " + std::to_string(max_cycles) +
+                                 ": must be >= 1 (or -1: no limit)");
+  if (max_consecutive_errors < 1)
+    return core::invalidArgument(
+        "max_consecutive_errors = " + std::to_string(max_consecutive_errors) + ": must be >= 1");
+  return core::Status::ok();
+}
+
 namespace {
 
 double percentile(std::vector<double> v, double q) {

@@ -88,7 +88,7 @@ core::Expected<Shard> Shard::parse(const std::string& text) {
 }
 
 bool ShardedFrames::take(std::int64_t index) {
-  return frames_.contains(index) && (selected_++ % shard_.count) == shard_.index;
+  return frames_.contains(index) && shard_.owns(selected_++);
 }
 
 std::int64_t ShardedFrames::expectedCount(std::int64_t total) const {

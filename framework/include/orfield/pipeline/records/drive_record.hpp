@@ -16,6 +16,7 @@
 #include "orfield/core/frame.hpp"
 #include "orfield/core/path.hpp"
 #include "orfield/export.hpp"
+#include "orfield/pipeline/records/record_log.hpp"
 
 namespace orfield::pipeline {
 
@@ -56,15 +57,17 @@ ORFIELD_API core::Expected<DriveRecord> driveRecordFromJsonLine(const std::strin
 ORFIELD_API std::string driveCsvHeader();
 ORFIELD_API std::string toCsvLine(const DriveRecord& record);
 
-struct ReadDriveRecords {
-  std::vector<DriveRecord> records;
-  int dropped_lines = 0;  // unparsable (a partial last line of a killed run)
-};
+using ReadDriveRecords = LogRows<DriveRecord>;
 // Reads a drive.jsonl; a missing file gives no records.
 ORFIELD_API core::Expected<ReadDriveRecords> readDriveRecords(const std::filesystem::path& jsonl);
 
 // Sorts by (pair, scene, start) and removes duplicates of that key (the first one wins).
 ORFIELD_API void sortDriveRecords(std::vector<DriveRecord>* records);
+
+// The drives in the record log: drive.jsonl (the source of truth) and drive.csv; a unit is one
+// drive (driveUnit); sorted as sortDriveRecords.
+ORFIELD_API RowFormat<DriveRecord> driveRowFormat();
+ORFIELD_API std::string driveUnit(int pair, const std::string& scene, int start);
 
 // Writes drive.jsonl and drive.csv of `records` atomically into `dir` (in the given order).
 ORFIELD_API core::Status writeDriveRecordFiles(const std::filesystem::path& dir,

@@ -18,6 +18,7 @@
 #include "orfield/core/pose.hpp"
 #include "orfield/eval/metrics.hpp"
 #include "orfield/export.hpp"
+#include "orfield/pipeline/records/record_log.hpp"
 
 namespace orfield::pipeline {
 
@@ -64,15 +65,18 @@ ORFIELD_API core::Expected<ResultRecord> fromJsonLine(const std::string& line);
 ORFIELD_API std::string csvHeader();
 ORFIELD_API std::string toCsvLine(const ResultRecord& record, eval::MetricDefinition definition);
 
-struct ReadRecords {
-  std::vector<ResultRecord> records;
-  int dropped_lines = 0;  // unparsable (a partial last line of a killed run), counted
-};
+using ReadRecords = LogRows<ResultRecord>;
 // Reads a metrics.jsonl; a missing file gives no records.
 ORFIELD_API core::Expected<ReadRecords> readRecords(const std::filesystem::path& jsonl);
 
 // Sorts by (sequence, frame, pair) and removes duplicates of that key (the first one wins).
 ORFIELD_API void sortRecords(std::vector<ResultRecord>* records);
+
+// The rows of an ablation in the record log: metrics.jsonl (the source of truth) and results.csv
+// with `definition`'s metrics; a unit is one frame of one sequence; sorted as sortRecords.
+ORFIELD_API RowFormat<ResultRecord> resultRowFormat(eval::MetricDefinition definition);
+// The unit (resume key) of a row: its sequence and frame.
+ORFIELD_API std::string frameUnit(const std::string& sequence, std::int64_t frame);
 
 // Writes metrics.jsonl and results.csv of `records` atomically into `dir`.
 ORFIELD_API core::Status writeRecordFiles(const std::filesystem::path& dir,

@@ -1,5 +1,6 @@
-// ResultSink: where an ablation's rows go. It locks the run folder (one writer), resumes what the
-// folder already holds (every complete frame is kept, a partial frame of a killed run dropped,
+// ResultSink: where an ablation's rows go, the record log (record_log.hpp) of ResultRecords with
+// the ablation's resume rule. It locks the run folder (one writer), resumes what the folder
+// already holds (every complete frame is kept, a partial frame of a killed run dropped,
 // rows of another ablation or of a changed config refused: run.json's per-pair config hashes are
 // compared, config_hash.hpp), appends one frame's rows at a time to metrics.jsonl and
 // results.csv with one flushed write per file (a kill leaves at most one partial frame), and at
@@ -10,8 +11,6 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +19,7 @@
 #include "orfield/eval/metrics.hpp"
 #include "orfield/export.hpp"
 #include "orfield/pipeline/records/config_hash.hpp"
-#include "orfield/pipeline/records/folder_lock.hpp"
+#include "orfield/pipeline/records/record_log.hpp"
 #include "orfield/pipeline/records/result_record.hpp"
 #include "orfield/pipeline/settings/selection.hpp"
 
@@ -36,9 +35,9 @@ class ORFIELD_API ResultSink {
 
   // Whether the folder already held this frame complete.
   bool done(const std::string& sequence, std::int64_t frame) const {
-    return done_.count({sequence, frame}) > 0;
+    return log_.done(frameUnit(sequence, frame));
   }
-  std::int64_t framesResumed() const { return static_cast<std::int64_t>(done_.size()); }
+  std::int64_t framesResumed() const { return static_cast<std::int64_t>(log_.unitsDone()); }
   int droppedPartialLines() const { return dropped_partial_lines_; }
   // Lines of metrics.jsonl that finish() could not read back (0 unless the file was damaged).
   int unreadableLinesAtFinish() const { return unreadable_at_finish_; }
@@ -49,20 +48,17 @@ class ORFIELD_API ResultSink {
   core::Expected<std::vector<ResultRecord>> finish();
 
  private:
-  ResultSink(FolderLock lock, std::filesystem::path dir, eval::MetricDefinition definition)
-      : lock_(std::move(lock)), dir_(std::move(dir)), definition_(definition) {}
+  ResultSink(RecordLog<ResultRecord> log, std::filesystem::path dir)
+      : log_(std::move(log)), dir_(std::move(dir)) {}
   core::Expected<std::vector<ResultRecord>> keepCompleteFrames(const ReadRecords& existing,
                                                                const Pairs& pairs) const;
   core::Status checkConfig(const Pairs& pairs, const std::vector<PairConfigHash>& hashes,
                            spdlog::logger& logger) const;
 
-  FolderLock lock_;
+  RecordLog<ResultRecord> log_;
   std::filesystem::path dir_;
-  eval::MetricDefinition definition_;
-  std::set<std::pair<std::string, std::int64_t>> done_;
   int dropped_partial_lines_ = 0;
   int unreadable_at_finish_ = 0;
-  std::ofstream jsonl_, csv_;
 };
 
 }  // namespace orfield::pipeline

@@ -20,6 +20,7 @@
 #include "orfield/config/experiment.hpp"
 #include "orfield/core/expected.hpp"
 #include "orfield/export.hpp"
+#include "orfield/pipeline/records/drive_record.hpp"
 #include "orfield/pipeline/settings/selection.hpp"
 #include "orfield/plugin/plugin_host.hpp"
 
@@ -49,9 +50,11 @@ ORFIELD_API core::Expected<DriveSummary> runDrive(const config::Experiment& expe
                                                   const DriveOptions& options,
                                                   const std::shared_ptr<spdlog::logger>& logger);
 
-// Joins the records of several drive run folders (shards) into `out_dir` and writes the report.
-ORFIELD_API core::Expected<int> mergeDriveRuns(const std::vector<std::filesystem::path>& dirs,
-                                               const std::filesystem::path& out_dir,
-                                               const std::shared_ptr<spdlog::logger>& logger);
+// The report of merged drive shards (`orfield merge`, runners/merge.hpp): the scenes and seed of
+// the shards' effective `config` (config.yaml; its scene paths are absolute).
+ORFIELD_API core::Status writeMergedDriveReport(const std::filesystem::path& out_dir,
+                                                const std::filesystem::path& config,
+                                                const std::string& name, const Pairs& pairs,
+                                                const std::vector<DriveRecord>& records);
 
 }  // namespace orfield::pipeline

@@ -75,9 +75,11 @@
 // seen only when the next scan arrives.
 //
 // The record. The run folder gets config.yaml and run.json (as the other runners), serve.jsonl
-// (one JSON object per cycle, appended and flushed as each cycle ends: see ServeCycleRecord in
-// pipeline/runners/serve_loop.hpp) and, at the end, serve_summary.json (ServeSummary: cycles, late,
-// failed, stops, re-sends, timeouts, dropped scans, median / p95 / max cycle ms, how it ended).
+// (the run folder's record log, pipeline/records/record_log.hpp: one JSON object per cycle,
+// appended and flushed as each cycle ends; see ServeCycleRecord in
+// pipeline/records/serve_record.hpp) and, at the end, serve_summary.json (ServeSummary: cycles,
+// late, failed, stops, re-sends, timeouts, dropped scans, median / p95 / max cycle ms, how it
+// ended).
 #pragma once
 
 #include <spdlog/logger.h>

@@ -34,6 +34,9 @@ struct ORFIELD_API Shard {
   int count = 1;
 
   static core::Expected<Shard> parse(const std::string& text);  // "I/N"
+  // Whether the k-th unit of a run (frame, drive) in its fixed order is this shard's: the one
+  // definition of "which units are mine" (ShardedFrames, orfield drive).
+  bool owns(std::int64_t k) const { return k % count == index; }
 };
 
 // The frames of one shard of a selection, decided as the driver streams them in order.

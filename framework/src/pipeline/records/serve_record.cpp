@@ -1,10 +1,10 @@
-// serve.jsonl's cycle records and serve_summary.json of `orfield serve`, and the loop's
-// parameter checks. Non-finite numbers are written as JSON null.
+// serve.jsonl's cycle records and serve_summary.json of `orfield serve`. Non-finite numbers are
+// written as JSON null.
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "orfield/pipeline/runners/serve_loop.hpp"
+#include "orfield/pipeline/records/serve_record.hpp"
 
 namespace orfield::pipeline {
 namespace {
@@ -15,18 +15,6 @@ using nlohmann::json;
 json msJson(double v) { return std::isfinite(v) ? json(std::round(v * 1000.0) / 1000.0) : json(); }
 
 }  // namespace
-
-core::Status ServeLoopParams::validate() const {
-  if (!std::isfinite(deadline_ms) || deadline_ms <= 0.0)
-    return core::invalidArgument("deadline_ms = " + std::to_string(deadline_ms) + ": must be > 0");
-  if (max_cycles < -1 || max_cycles == 0)
-    return core::invalidArgument("max_cycles = " + std::to_string(max_cycles) +
-                                 ": must be >= 1 (or -1: no limit)");
-  if (max_consecutive_errors < 1)
-    return core::invalidArgument(
-        "max_consecutive_errors = " + std::to_string(max_consecutive_errors) + ": must be >= 1");
-  return core::Status::ok();
-}
 
 const char* serveEndName(ServeEnd end) {
   switch (end) {
@@ -56,6 +44,13 @@ std::string toJsonLine(const ServeCycleRecord& r) {
                {"error", r.error},
                {"wall_s", msJson(r.wall_s)}};
   return j.dump();
+}
+
+RowFormat<ServeCycleRecord> serveRowFormat() {
+  RowFormat<ServeCycleRecord> f;
+  f.log = "serve.jsonl";
+  f.line = [](const ServeCycleRecord& r) { return toJsonLine(r); };
+  return f;
 }
 
 std::string toJson(const ServeSummary& s) {
