@@ -1,5 +1,5 @@
 # The paper's input ablation (Table "ablations2"): Full (bev, initial, distance), trained with the same short budget
-# as the other two inputs_*.yaml models (models/ablation/, configs/ablation/paper_inputs.yaml).
+# and the shipped model's labels and loss (recipe v2 E) as the other two inputs_*.yaml models (models/ablation/, configs/ablation/paper_inputs.yaml).
 # `orfield train configs/train/inputs_full.yaml --out runs/train_inputs_full`
 name: inputs_full
 description: Input ablation, Full (bev, initial, distance).
@@ -26,6 +26,7 @@ data:
   town_cache: ../../runs/train_towns   # recorded once, shared by every training config
 labels:
   shift_m: 16.0
+  field: route_tangent      # the shipped model's recipe (v2 E, docs/deep-field.md)
   p_augment: 0.5
 optimiser:
   iterations: 1500
@@ -35,6 +36,8 @@ optimiser:
   weight_decay: 1.0e-4
   poly_power: 0.9
   grad_clip: 1.0
+  ego_weight: 4.0           # as the shipped model: the loss x4 within 20 m of the ego
+  ego_radius_m: 20.0
 run:
   threads: 1
   log_every: 20
