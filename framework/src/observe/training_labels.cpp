@@ -251,6 +251,71 @@ Scratch& scratch() {
   return s;
 }
 
+// The noisy route the sample's input is built from: the clean route's cell centres with the
+// shape noise, turned and shifted as a whole (draws: shift x, shift y, rotation, then the shape
+// noise), then warped like the rest of the sample.
+core::Path noisyRoute(const std::vector<core::CellIndex>& route_cells, const core::GridGeometry& g,
+                      const TrainingLabelParams& p, const Warp& warp, std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const Eigen::Vector2d shift_m((2.0 * u01(*rng) - 1.0) * p.shift_m,
+                                (2.0 * u01(*rng) - 1.0) * p.shift_m);
+  const double rot = (2.0 * u01(*rng) - 1.0) * p.rotation_noise_deg * M_PI / 180.0;
+  std::vector<Eigen::Vector2d> clean;
+  clean.reserve(route_cells.size());
+  for (const core::CellIndex& c : route_cells) clean.push_back(g.centreOf(c));
+  core::Path route;
+  for (const Eigen::Vector2d& c : shapeNoise(clean, p, rng)) {
+    route.points.push_back(warp.forward(Eigen::Rotation2Dd(rot) * c + shift_m));
+  }
+  return route;
+}
+
+// The label field warped into the sample: target angle and supervision mask per output cell.
+void warpLabel(const GradientField& label, const Warp& warp,
+               const std::vector<std::int32_t>& warp_src, TrainingSample* s) {
+  Eigen::Matrix2f f = Eigen::Matrix2f::Identity();
+  if (warp.flip) f(1, 1) = -1.f;
+  const Eigen::Matrix2f lin =
+      Eigen::Rotation2Df(static_cast<float>(warp.theta)).toRotationMatrix() * f;
+  const Eigen::Vector2f* lv = label.field.vectors().data();
+  const std::uint8_t* lm = label.supervised.data();
+  for (std::size_t k = 0; k < warp_src.size(); ++k) {
+    const std::int32_t from = warp_src[k];
+    const Eigen::Vector2f t =
+        lin * (from >= 0 ? lv[from] : Eigen::Vector2f(Eigen::Vector2f::Zero()));
+    s->target_angle.data()[k] = std::atan2(t.y(), t.x());
+    s->mask.data()[k] = (from >= 0 && lm[from] && t.norm() > 0.5f) ? 1 : 0;
+  }
+}
+
+// The BEV warped into the sample, then (augmentation) up to dropout_fraction of its cells zeroed.
+void warpBev(const BevGrid& bev, const std::vector<std::int32_t>& warp_src, bool dropout,
+             const TrainingLabelParams& p, std::mt19937_64* rng, TrainingSample* s) {
+  s->bev = BevGrid(bev.geometry(), std::array<float, 3>{0.f, 0.f, 0.f});
+  for (std::size_t k = 0; k < warp_src.size(); ++k) {
+    if (warp_src[k] >= 0) s->bev.data()[k] = bev.data()[warp_src[k]];
+  }
+  if (!dropout) return;
+  std::uniform_int_distribution<std::size_t> cell(0, s->bev.size() - 1);
+  const std::size_t n =
+      static_cast<std::size_t>(std::floor(static_cast<double>(cell(*rng)) * p.dropout_fraction));
+  for (std::size_t i = 0; i < n; ++i) s->bev.data()[cell(*rng)] = {0.f, 0.f, 0.f};
+}
+
+// The sample's initial field and distance map from its noisy route, as inference builds them;
+// zero without a route or a curve.
+void initialInput(const core::GridGeometry& g, const TrainingLabelParams& p, TrainingSample* s) {
+  if (s->has_route) {
+    auto curve = fitCurve(s->route, p.curve);
+    if (curve) {
+      initialFieldFromCurve(*curve, g, p.initial, &s->initial_field, &s->distance);
+      return;
+    }
+  }
+  s->initial_field = core::OrField(g);
+  s->distance = core::Grid<float>(g, 0.f);
+}
+
 }  // namespace
 
 core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
@@ -289,7 +354,8 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
   DijkstraResult tree;  // kRouteTangent: the search the route was traced in
   const int target = n_frontiers >= 2 ? order[0] : 0;
   if (n_frontiers >= 2) route_cells = pickRoute(free, free_distance, centres, order, p, &tree);
-  // Noise (the whole route shifted and turned) and the augmentation draw.
+  // The augmentation draw, then the warp as a source cell per output cell, shared by the label
+  // field, its mask and the BEV.
   Warp warp;
   bool dropout = false;
   if (u01(*rng) < p.p_augment) {
@@ -297,65 +363,21 @@ core::Expected<TrainingSample> makeTrainingSample(const BevGrid& bev,
     warp.flip = u01(*rng) < p.p_flip;
     dropout = u01(*rng) < p.p_dropout;
   }
-  // The warp as a source cell per output cell, shared by the label field, its mask and the BEV.
   std::vector<std::int32_t>& warp_src = scratch().warp_src;
   warpSources(g, warp, &warp_src);
   if (!route_cells.empty()) {
     s.has_route = true;
-    const Eigen::Vector2d shift_m((2.0 * u01(*rng) - 1.0) * p.shift_m,
-                                  (2.0 * u01(*rng) - 1.0) * p.shift_m);
-    const double rot = (2.0 * u01(*rng) - 1.0) * p.rotation_noise_deg * M_PI / 180.0;
-    std::vector<Eigen::Vector2d> clean;
-    clean.reserve(route_cells.size());
-    for (const core::CellIndex& c : route_cells) clean.push_back(g.centreOf(c));
-    for (const Eigen::Vector2d& c : shapeNoise(clean, p, rng)) {
-      s.route.points.push_back(warp.forward(Eigen::Rotation2Dd(rot) * c + shift_m));
-    }
-    // Label field towards the target frontier, its mask, then warped like everything else.
-    GradientFieldOptions label_options;
+    s.route = noisyRoute(route_cells, g, p, warp, rng);
+    GradientFieldOptions label_options;  // the label field towards the target frontier
     label_options.free_distance = &free_distance;
     const GradientField label =
         p.field == LabelField::kRouteTangent
             ? routeTangentLabel(free, tree, cells[target], route_cells, p.route_rdp_m)
             : gradientField(free, cells[target], label_options);
-    const Eigen::Matrix2f lin = [&] {
-      Eigen::Matrix2f f = Eigen::Matrix2f::Identity();
-      if (warp.flip) f(1, 1) = -1.f;
-      return Eigen::Matrix2f(Eigen::Rotation2Df(static_cast<float>(warp.theta)).toRotationMatrix() *
-                             f);
-    }();
-    const Eigen::Vector2f* lv = label.field.vectors().data();
-    const std::uint8_t* lm = label.supervised.data();
-    for (std::size_t k = 0; k < warp_src.size(); ++k) {
-      const std::int32_t from = warp_src[k];
-      const Eigen::Vector2f t =
-          lin * (from >= 0 ? lv[from] : Eigen::Vector2f(Eigen::Vector2f::Zero()));
-      s.target_angle.data()[k] = std::atan2(t.y(), t.x());
-      s.mask.data()[k] = (from >= 0 && lm[from] && t.norm() > 0.5f) ? 1 : 0;
-    }
+    warpLabel(label, warp, warp_src, &s);
   }
-  s.bev = BevGrid(g, std::array<float, 3>{0.f, 0.f, 0.f});
-  for (std::size_t k = 0; k < warp_src.size(); ++k) {
-    if (warp_src[k] >= 0) s.bev.data()[k] = bev.data()[warp_src[k]];
-  }
-  if (dropout) {
-    std::uniform_int_distribution<std::size_t> cell(0, s.bev.size() - 1);
-    const std::size_t n =
-        static_cast<std::size_t>(std::floor(static_cast<double>(cell(*rng)) * p.dropout_fraction));
-    for (std::size_t i = 0; i < n; ++i) s.bev.data()[cell(*rng)] = {0.f, 0.f, 0.f};
-  }
-  bool fitted = false;
-  if (s.has_route) {
-    auto curve = fitCurve(s.route, p.curve);
-    if (curve) {
-      initialFieldFromCurve(*curve, g, p.initial, &s.initial_field, &s.distance);
-      fitted = true;
-    }
-  }
-  if (!fitted) {
-    s.initial_field = core::OrField(g);
-    s.distance = core::Grid<float>(g, 0.f);
-  }
+  warpBev(bev, warp_src, dropout, p, rng, &s);
+  initialInput(g, p, &s);
   return s;
 }
 
