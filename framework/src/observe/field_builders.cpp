@@ -175,6 +175,17 @@ void outsideCell(const Eigen::Vector2f& go, std::int32_t nearest_free, int r, in
   }
 }
 
+// S_out of Gr.: the EDT of the complement of free space, 0 inside free space and where no free
+// cell exists; sc->nearest receives every non-free cell's nearest free cell.
+core::Grid<float> outsideDistance(const core::Grid<std::uint8_t>& free, Scratch* sc) {
+  invertInto(free, &sc->outside);
+  core::Grid<float> s_out = maskDistance(sc->outside, &sc->nearest);
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    if (free.data()[k] || !std::isfinite(s_out.data()[k])) s_out.data()[k] = 0.f;
+  }
+  return s_out;
+}
+
 }  // namespace
 
 std::optional<core::CellIndex> nearestFreeCell(const core::Grid<std::uint8_t>& free,
@@ -224,12 +235,10 @@ GradientField gradientField(const core::Grid<std::uint8_t>& free,
     sc.s_in = maskDistance(free);
   }
   core::Grid<float>& s_in = sc.s_in;
-  invertInto(free, &sc.outside);
-  core::Grid<float> s_out = maskDistance(sc.outside, &sc.nearest);
+  core::Grid<float> s_out = outsideDistance(free, &sc);
   for (std::size_t k = 0; k < free.size(); ++k) {
     if (!free.data()[k] || !std::isfinite(s_in.data()[k]))
       s_in.data()[k] = free.data()[k] ? 1e4f : 0.f;
-    if (free.data()[k] || !std::isfinite(s_out.data()[k])) s_out.data()[k] = 0.f;
   }
   const float eps = options.ridge_epsilon * kSobelGain;
   const int rows = g.rows, cols = g.cols;
@@ -278,11 +287,7 @@ GradientField backInsideGradient(const core::Grid<std::uint8_t>& free, float rid
   const core::GridGeometry& g = free.geometry();
   GradientField out{core::OrField(g), core::Grid<std::uint8_t>(g, 0), {}};
   Scratch& sc = scratch();
-  invertInto(free, &sc.outside);
-  core::Grid<float> s_out = maskDistance(sc.outside, &sc.nearest);
-  for (std::size_t k = 0; k < free.size(); ++k) {
-    if (free.data()[k] || !std::isfinite(s_out.data()[k])) s_out.data()[k] = 0.f;
-  }
+  const core::Grid<float> s_out = outsideDistance(free, &sc);
   const int rows = g.rows, cols = g.cols;
   sc.hs_out.resize(free.size());
   sc.hd_out.resize(free.size());
