@@ -7,6 +7,19 @@
 
 namespace orfield::pipeline {
 
+core::Status writeRecordsRunFiles(const std::filesystem::path& dir, const std::string& name,
+                                  const std::string& config_text,
+                                  const std::vector<std::pair<std::string, std::string>>& pairs,
+                                  const std::string& note) {
+  ORFIELD_RETURN_IF_ERROR(io::writeFileAtomic(dir / "config.yaml", config_text));
+  RunInfo info;
+  info.name = name;
+  info.metrics_enabled = false;
+  info.pairs = pairs;
+  info.notes.push_back(note);
+  return writeRunInfo(dir, info);
+}
+
 core::Status writeRunInfo(const std::filesystem::path& dir, const RunInfo& info) {
   nlohmann::json j;
   j["name"] = info.name;

@@ -387,14 +387,9 @@ core::Status runUnits(DriveLoop& loop, const DriveOptions& options,
 
 core::Status writeRunFiles(const config::Experiment& experiment, const RunSetup& setup,
                            const fs::path& dir) {
-  ORFIELD_RETURN_IF_ERROR(
-      io::writeFileAtomic(dir / "config.yaml", config::effectiveConfigText(experiment)));
-  RunInfo info;
-  info.name = experiment.name;
-  info.metrics_enabled = false;
-  info.pairs = setup.pairs;
-  info.notes.push_back("orfield drive: closed-loop records in drive.jsonl / drive.csv");
-  return writeRunInfo(dir, info);
+  return writeRecordsRunFiles(dir, experiment.name, config::effectiveConfigText(experiment),
+                              setup.pairs,
+                              "orfield drive: closed-loop records in drive.jsonl / drive.csv");
 }
 
 }  // namespace

@@ -104,17 +104,11 @@ core::Status writeRunFiles(const config::Experiment& experiment, const RunSetup&
     return core::failedPrecondition(dir.string() +
                                     " holds the serve.jsonl of an earlier serve; use a new --out "
                                     "folder");
-  ORFIELD_RETURN_IF_ERROR(
-      io::writeFileAtomic(dir / "config.yaml", config::effectiveConfigText(experiment)));
-  RunInfo info;
-  info.name = experiment.name;
-  info.metrics_enabled = false;
-  info.pairs = setup.pairs;
-  info.notes.push_back(
-      "orfield serve: one record per cycle in serve.jsonl, the figures in "
-      "serve_summary.json (deadline " +
-      std::to_string(static_cast<int>(options.loop.deadline_ms)) + " ms)");
-  return writeRunInfo(dir, info);
+  return writeRecordsRunFiles(
+      dir, experiment.name, config::effectiveConfigText(experiment), setup.pairs,
+      "orfield serve: one record per cycle in serve.jsonl, the figures in serve_summary.json "
+      "(deadline " +
+          std::to_string(static_cast<int>(options.loop.deadline_ms)) + " ms)");
 }
 
 }  // namespace

@@ -30,4 +30,10 @@ struct RunInfo {
 ORFIELD_API core::Status writeRunInfo(const std::filesystem::path& dir, const RunInfo& info);
 ORFIELD_API core::Expected<RunInfo> readRunInfo(const std::filesystem::path& dir);
 
+// The first files of a run folder without open-loop metrics (drive, serve): config.yaml (the
+// effective experiment text) and run.json with the run's name, its pairs and one note.
+ORFIELD_API core::Status writeRecordsRunFiles(
+    const std::filesystem::path& dir, const std::string& name, const std::string& config_text,
+    const std::vector<std::pair<std::string, std::string>>& pairs, const std::string& note);
+
 }  // namespace orfield::pipeline
